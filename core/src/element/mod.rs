@@ -1,0 +1,72 @@
+//! Force elements: everything that produces load. The `ForceElement` trait, and the generic
+//! elements every machine can reuse (gravity, linear spring–damper, point force, rotating
+//! unbalance, penalty contact between parry3d shapes). Plugins add elements by implementing
+//! the trait with `#[typetag::serde(name = "...")]`; a scene lists them under `[[element]]`.
+//!
+//! An element is deserialised with names (`body = "disk"`), then `bind` resolves those names
+//! to indices once; `apply` runs in the right-hand side and must not allocate.
+
+mod contact;
+mod gravity;
+mod point_force;
+mod spring_damper;
+mod unbalance;
+
+pub use contact::{ContactShape, PenaltyContact};
+pub use gravity::Gravity;
+pub use point_force::PointForce;
+pub use spring_damper::{Axes6, SpringDamper};
+pub use unbalance::Unbalance;
+
+use crate::model::{BuildError, Context, Loads, Resolver};
+use std::fmt::Debug;
+
+/// A signal an element publishes for the recorder, e.g. `force.y` in N.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SignalSpec {
+    /// Name after the element name: `<element>.<name>`.
+    pub name: String,
+    /// SI unit.
+    pub unit: String,
+}
+
+impl SignalSpec {
+    /// A signal spec.
+    pub fn new(name: impl Into<String>, unit: impl Into<String>) -> Self {
+        SignalSpec {
+            name: name.into(),
+            unit: unit.into(),
+        }
+    }
+}
+
+/// A force element.
+#[typetag::serde(tag = "type")]
+pub trait ForceElement: Send + Sync + Debug {
+    /// The element's name, if the scene gave one (used for signals and messages).
+    fn name(&self) -> Option<&str> {
+        None
+    }
+    /// Resolve names to indices and precompute constants. Called once, after every body
+    /// exists. Errors name the offending key relative to the element's table.
+    fn bind(&mut self, _resolver: &mut Resolver) -> Result<(), BuildError> {
+        Ok(())
+    }
+    /// Add this element's loads at the instant `ctx`.
+    fn apply(&mut self, ctx: &Context, loads: &mut Loads);
+    /// Potential energy stored in the element (J), for energy checks; 0 if non-conservative.
+    fn potential_energy(&self, _ctx: &Context) -> f64 {
+        0.0
+    }
+    /// Signals this element publishes.
+    fn signals(&self) -> Vec<SignalSpec> {
+        Vec::new()
+    }
+    /// Write the signals' values from the last `apply`, in the order of `signals`.
+    fn write_signals(&self, _out: &mut [f64]) {}
+}
+
+/// Serde helper: `#[serde(skip)]` fields of bound elements.
+pub(crate) fn unbound<T: Default>() -> T {
+    T::default()
+}

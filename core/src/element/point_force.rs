@@ -1,0 +1,54 @@
+//! A constant force (and optional moment) on a body or node, in inertial axes, acting at the
+//! body's reference point (centre of mass or node).
+
+use super::{ForceElement, SignalSpec, unbound};
+use crate::math::Vec3;
+use crate::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use crate::units::{Force, Torque};
+use serde::{Deserialize, Serialize};
+
+fn zero_torque() -> [Torque; 3] {
+    [Torque::si(0.0); 3]
+}
+
+/// Constant point force.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointForce {
+    /// Optional name.
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Body or node it acts on.
+    pub body: String,
+    /// Force (N), inertial axes.
+    pub force: [Force; 3],
+    /// Moment (N m), inertial axes.
+    #[serde(default = "zero_torque")]
+    pub moment: [Torque; 3],
+    #[serde(skip, default = "unbound")]
+    target: Option<BodyRef>,
+}
+
+#[typetag::serde(name = "point_force")]
+impl ForceElement for PointForce {
+    fn name(&self) -> Option<&str> {
+        self.name.as_deref()
+    }
+    fn bind(&mut self, r: &mut Resolver) -> Result<(), BuildError> {
+        self.target = Some(r.body("body", &self.body)?);
+        Ok(())
+    }
+    fn apply(&mut self, _ctx: &Context, loads: &mut Loads) {
+        let f = Vec3::new(self.force[0].value(), self.force[1].value(), self.force[2].value());
+        let m = Vec3::new(self.moment[0].value(), self.moment[1].value(), self.moment[2].value());
+        loads.add(self.target.expect("bound"), f, m);
+    }
+    fn signals(&self) -> Vec<SignalSpec> {
+        vec![SignalSpec::new("force.x", "N"), SignalSpec::new("force.y", "N"), SignalSpec::new("force.z", "N")]
+    }
+    fn write_signals(&self, out: &mut [f64]) {
+        for k in 0..3 {
+            out[k] = self.force[k].value();
+        }
+    }
+}

@@ -1,0 +1,242 @@
+//! `ModelBuilder`: components add bodies, attachments and elements; `finish` binds element
+//! names to indices, merges attached inertias, factors flexible-body mass matrices and lays
+//! out the state.
+
+use super::{BodyRef, Loads, Model, Structure, Workspace};
+use crate::body::{FlexibleBody, RigidBody, SpinningInertia};
+use crate::element::ForceElement;
+use crate::joint::{AttachedBody, SpeedProfile, SpeedRef, Spin};
+use crate::math::DVector;
+use std::fmt;
+
+/// An error while building a model, located by a key relative to the scene table that caused
+/// it (the scene loader turns that into file, line and full key).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BuildError {
+    /// Scene path of the table that caused the error, e.g. `component[2]` (set by the
+    /// builder), then a key inside it, e.g. `component[2].host`.
+    pub path: String,
+    /// What is wrong and how to fix it.
+    pub message: String,
+}
+
+impl BuildError {
+    /// An error about `key` of the table being built (empty key: the table itself).
+    pub fn at(key: &str, message: impl Into<String>) -> Self {
+        BuildError {
+            path: key.to_string(),
+            message: message.into(),
+        }
+    }
+    fn within(mut self, origin: &str) -> Self {
+        self.path = if self.path.is_empty() {
+            origin.to_string()
+        } else if origin.is_empty() {
+            self.path
+        } else {
+            format!("{origin}.{}", self.path)
+        };
+        self
+    }
+}
+
+impl fmt::Display for BuildError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.path.is_empty() {
+            write!(f, "{}", self.message)
+        } else {
+            write!(f, "`{}`: {}", self.path, self.message)
+        }
+    }
+}
+impl std::error::Error for BuildError {}
+
+/// Name lookups available to elements while they bind (`ForceElement::bind`).
+pub struct Resolver<'a> {
+    structure: &'a mut Structure,
+}
+
+impl Resolver<'_> {
+    /// Resolve a body name (`ground`, a rigid or attached body, or `flex.node`). The error
+    /// names the valid choices.
+    pub fn body(&self, key: &str, name: &str) -> Result<BodyRef, BuildError> {
+        self.structure.find(name).ok_or_else(|| {
+            let names = self.structure.body_names();
+            let shown: Vec<_> = names.iter().take(12).map(|n| format!("`{n}`")).collect();
+            let more = if names.len() > 12 { format!(" and {} more", names.len() - 12) } else { String::new() };
+            BuildError::at(key, format!("no body named `{name}`: valid names are {}{more}", shown.join(", ")))
+        })
+    }
+    /// The structure built so far (all bodies exist when elements bind).
+    pub fn structure(&self) -> &Structure {
+        self.structure
+    }
+    /// Register a speed profile and return its index.
+    pub fn add_speed(&mut self, p: SpeedProfile) -> SpeedRef {
+        self.structure.speeds.push(p);
+        self.structure.speeds.len() - 1
+    }
+}
+
+/// Builds a [`Model`].
+#[derive(Default)]
+pub struct ModelBuilder {
+    structure: Structure,
+    elements: Vec<(Box<dyn ForceElement>, String)>,
+    origin: String,
+    names: Vec<(String, String)>,
+}
+
+impl ModelBuilder {
+    /// An empty builder.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Set the scene path that errors and elements added from now on are attributed to.
+    pub fn set_origin(&mut self, origin: impl Into<String>) {
+        self.origin = origin.into();
+    }
+
+    fn claim_name(&mut self, name: &str, key: &str) -> Result<(), BuildError> {
+        if name.is_empty() || name == "ground" || name.contains(char::is_whitespace) || name.contains('.') {
+            return Err(BuildError::at(key, format!("`{name}` is not a valid name: use a non-empty word without spaces or dots, other than `ground`")));
+        }
+        if let Some((_, first)) = self.names.iter().find(|(n, _)| n == name) {
+            return Err(BuildError::at(key, format!("name `{name}` is already used by `{first}`: names must be unique")));
+        }
+        self.names.push((name.to_string(), self.origin.clone()));
+        Ok(())
+    }
+
+    /// The structure built so far.
+    pub fn structure(&self) -> &Structure {
+        &self.structure
+    }
+
+    /// Add a free rigid body.
+    pub fn add_rigid(&mut self, body: RigidBody) -> Result<BodyRef, BuildError> {
+        self.claim_name(&body.name, "name")?;
+        self.structure.rigid.push(body);
+        Ok(BodyRef::Rigid(self.structure.rigid.len() - 1))
+    }
+
+    /// Add a flexible body.
+    pub fn add_flexible(&mut self, body: FlexibleBody) -> Result<usize, BuildError> {
+        self.claim_name(&body.name, "name")?;
+        self.structure.flex.push(body);
+        Ok(self.structure.flex.len() - 1)
+    }
+
+    /// Register a speed profile.
+    pub fn add_speed(&mut self, p: SpeedProfile) -> SpeedRef {
+        self.structure.speeds.push(p);
+        self.structure.speeds.len() - 1
+    }
+
+    /// Attach a rigid body to a flexible-body node (`host` must be a node), spinning about x
+    /// at `speed` (None: the host body's speed). Returns its reference.
+    pub fn add_attached(
+        &mut self,
+        name: &str,
+        host: BodyRef,
+        mass: f64,
+        polar_inertia: f64,
+        diametral_inertia: f64,
+        speed: Option<SpeedRef>,
+    ) -> Result<BodyRef, BuildError> {
+        let BodyRef::Node { flex, node } = host else {
+            return Err(BuildError::at("host", "an attached body must sit on a flexible-body node, written `body.node`"));
+        };
+        if !(mass >= 0.0 && polar_inertia >= 0.0 && diametral_inertia >= 0.0) {
+            return Err(BuildError::at("", "mass and inertias of an attached body must not be negative"));
+        }
+        let speed = match speed.or(self.structure.flex[flex].speed) {
+            Some(s) => s,
+            None => {
+                return Err(BuildError::at(
+                    "speed",
+                    format!("attached body `{name}` needs a `speed`, or its host body `{}` a `speed`", self.structure.flex[flex].name),
+                ));
+            }
+        };
+        self.claim_name(name, "name")?;
+        self.structure.attached.push(AttachedBody {
+            name: name.to_string(),
+            flex,
+            node,
+            mass,
+            polar_inertia,
+            diametral_inertia,
+            speed,
+        });
+        Ok(BodyRef::Attached(self.structure.attached.len() - 1))
+    }
+
+    /// Add a force element; it binds its names when the model is finished.
+    pub fn add_element(&mut self, element: Box<dyn ForceElement>) {
+        self.elements.push((element, self.origin.clone()));
+    }
+
+    /// Build a component, attributing errors to `origin`.
+    pub fn add_component(&mut self, component: &dyn super::Component, origin: &str) -> Result<(), BuildError> {
+        self.set_origin(origin);
+        component.build(self).map_err(|e| e.within(origin))
+    }
+
+    /// Bind elements, merge attachments, factor mass matrices, lay out the state.
+    pub fn finish(mut self) -> Result<Model, BuildError> {
+        let s = &mut self.structure;
+        // Merge attached bodies into their host nodes.
+        for a in s.attached.clone() {
+            let f = &mut s.flex[a.flex];
+            f.add_attached_inertia(a.node, a.mass, a.diametral_inertia);
+            if a.polar_inertia > 0.0 {
+                f.spinning.push(SpinningInertia {
+                    node: a.node,
+                    polar: a.polar_inertia,
+                    speed: a.speed,
+                });
+            }
+        }
+        for f in &mut s.flex {
+            let name = f.name.clone();
+            f.factor().map_err(|m| BuildError::at("", format!("flexible body `{name}`: {m}")))?;
+        }
+        s.build_layout();
+        let mut elements = Vec::with_capacity(self.elements.len());
+        let mut element_names = Vec::with_capacity(self.elements.len());
+        let mut seen: Vec<(String, String)> = Vec::new();
+        for (i, (mut e, origin)) in self.elements.into_iter().enumerate() {
+            let mut r = Resolver { structure: s };
+            e.bind(&mut r).map_err(|err| err.within(&origin))?;
+            let name = match e.name() {
+                Some(n) if !n.is_empty() => n.to_string(),
+                _ => format!("{}#{i}", e.typetag_name()),
+            };
+            if let Some((_, first)) = seen.iter().find(|(n, _)| *n == name) {
+                return Err(BuildError::at("name", format!("element name `{name}` is already used by `{first}`")).within(&origin));
+            }
+            seen.push((name.clone(), origin.clone()));
+            element_names.push(name);
+            elements.push(e);
+        }
+        let element_signals = elements.iter().map(|e| e.signals()).collect();
+        let s = self.structure;
+        let ws = Workspace {
+            rigid_kin: vec![super::Kinematics::GROUND; s.rigid.len()],
+            attached_kin: vec![super::Kinematics::GROUND; s.attached.len()],
+            spins: vec![Spin::default(); s.speeds.len()],
+            loads: Loads::for_structure(&s),
+            flex_rhs: s.flex.iter().map(|f| DVector::zeros(f.dofs())).collect(),
+        };
+        Ok(Model {
+            structure: s,
+            elements,
+            element_names,
+            element_signals,
+            ws,
+            evaluations: 0,
+        })
+    }
+}

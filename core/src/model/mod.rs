@@ -1,0 +1,496 @@
+//! The compiled, immutable system (DESIGN.md idea 1): bodies, joints, force elements and the
+//! state layout, built once from components by a [`ModelBuilder`]. Building resolves every
+//! name to an index; the right-hand side never looks anything up by name.
+
+mod builder;
+mod component;
+mod context;
+
+pub use builder::{BuildError, ModelBuilder, Resolver};
+pub use component::Component;
+pub use context::{Context, Loads};
+
+use crate::body::{FlexibleBody, NODE_DOFS, RIGID_STATE_LEN, RigidBody};
+use crate::body::flexible::NODE_DOF_NAMES;
+use crate::element::{ForceElement, SignalSpec};
+use crate::joint::{AttachedBody, SpeedProfile, Spin};
+use crate::math::{DVector, Quat, Vec3, quat_from_slice, quat_to_array, tilt_rotation};
+use crate::state::{StateLayout, TolClass};
+
+/// Something loads can act on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BodyRef {
+    /// The inertial frame; loads on it are discarded.
+    Ground,
+    /// A free rigid body.
+    Rigid(usize),
+    /// A rigid body attached to a flexible-body node.
+    Attached(usize),
+    /// A node of a flexible body.
+    Node {
+        /// flexible body index
+        flex: usize,
+        /// node index
+        node: usize,
+    },
+}
+
+/// Position, orientation, velocity and angular velocity (inertial axes) of a body's
+/// reference point (its centre of mass, or the node).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Kinematics {
+    /// position (m)
+    pub position: Vec3,
+    /// orientation, body → inertial
+    pub orientation: Quat,
+    /// velocity (m/s)
+    pub velocity: Vec3,
+    /// angular velocity in inertial axes (rad/s)
+    pub angular_velocity: Vec3,
+}
+
+impl Kinematics {
+    /// The ground frame.
+    pub const GROUND: Kinematics = Kinematics {
+        position: Vec3::new(0.0, 0.0, 0.0),
+        orientation: Quat::new_unchecked(nalgebra::Quaternion::new(1.0, 0.0, 0.0, 0.0)),
+        velocity: Vec3::new(0.0, 0.0, 0.0),
+        angular_velocity: Vec3::new(0.0, 0.0, 0.0),
+    };
+    /// Velocity of a material point at `p` (inertial position) moving with the body.
+    pub fn point_velocity(&self, p: &Vec3) -> Vec3 {
+        self.velocity + self.angular_velocity.cross(&(p - self.position))
+    }
+}
+
+/// The immutable structure of a model: bodies, joints, speed profiles and state layout.
+#[derive(Clone, Debug, Default)]
+pub struct Structure {
+    /// Free rigid bodies.
+    pub rigid: Vec<RigidBody>,
+    /// Linear flexible bodies.
+    pub flex: Vec<FlexibleBody>,
+    /// Rigid bodies attached to flexible-body nodes.
+    pub attached: Vec<AttachedBody>,
+    /// Prescribed speed profiles.
+    pub speeds: Vec<SpeedProfile>,
+    /// What every state entry is.
+    pub layout: StateLayout,
+}
+
+impl Structure {
+    /// Find a body by name: a rigid or attached body name, `ground`, or `flex.node`.
+    pub fn find(&self, name: &str) -> Option<BodyRef> {
+        if name == "ground" {
+            return Some(BodyRef::Ground);
+        }
+        if let Some(i) = self.rigid.iter().position(|b| b.name == name) {
+            return Some(BodyRef::Rigid(i));
+        }
+        if let Some(i) = self.attached.iter().position(|b| b.name == name) {
+            return Some(BodyRef::Attached(i));
+        }
+        let (f, n) = name.rsplit_once('.')?;
+        let flex = self.flex.iter().position(|b| b.name == f)?;
+        let node = self.flex[flex].node_index(n)?;
+        Some(BodyRef::Node { flex, node })
+    }
+
+    /// Every name `find` accepts, for error messages.
+    pub fn body_names(&self) -> Vec<String> {
+        let mut v = vec!["ground".to_string()];
+        v.extend(self.rigid.iter().map(|b| b.name.clone()));
+        v.extend(self.attached.iter().map(|b| b.name.clone()));
+        for f in &self.flex {
+            v.extend(f.nodes.iter().map(|n| format!("{}.{}", f.name, n.name)));
+        }
+        v
+    }
+
+    /// Human-readable name of a body reference.
+    pub fn body_name(&self, r: BodyRef) -> String {
+        match r {
+            BodyRef::Ground => "ground".into(),
+            BodyRef::Rigid(i) => self.rigid[i].name.clone(),
+            BodyRef::Attached(i) => self.attached[i].name.clone(),
+            BodyRef::Node { flex, node } => {
+                format!("{}.{}", self.flex[flex].name, self.flex[flex].nodes[node].name)
+            }
+        }
+    }
+
+    /// Mass that a load on this body accelerates (for damping estimates); infinite for ground.
+    pub fn mass_of(&self, r: BodyRef) -> f64 {
+        match r {
+            BodyRef::Ground => f64::INFINITY,
+            BodyRef::Rigid(i) => self.rigid[i].mass,
+            BodyRef::Attached(i) => {
+                let a = &self.attached[i];
+                let b = a.node * NODE_DOFS;
+                self.flex[a.flex].mass[(b + 1, b + 1)]
+            }
+            BodyRef::Node { flex, node } => {
+                let b = node * NODE_DOFS;
+                self.flex[flex].mass[(b + 1, b + 1)]
+            }
+        }
+    }
+
+    /// The speed profile a body spins at, if it has one.
+    pub fn speed_of(&self, r: BodyRef) -> Option<usize> {
+        match r {
+            BodyRef::Attached(i) => Some(self.attached[i].speed),
+            BodyRef::Node { flex, .. } => self.flex[flex].speed,
+            _ => None,
+        }
+    }
+
+    /// Kinematics of a node from the state.
+    pub fn node_kinematics(&self, flex: usize, node: usize, y: &[f64]) -> Kinematics {
+        let f = &self.flex[flex];
+        let o = self.layout.flex_offset[flex] + node * NODE_DOFS;
+        let n = f.dofs();
+        let u = &y[o..o + NODE_DOFS];
+        let du = &y[o + n..o + n + NODE_DOFS];
+        Kinematics {
+            position: f.nodes[node].position + Vec3::new(u[0], u[1], u[2]),
+            orientation: tilt_rotation(u[3], u[4]),
+            velocity: Vec3::new(du[0], du[1], du[2]),
+            angular_velocity: Vec3::new(0.0, du[3], du[4]),
+        }
+    }
+
+    fn build_layout(&mut self) {
+        let mut l = StateLayout::default();
+        let mut off = 0;
+        for b in &self.rigid {
+            l.rigid_offset.push(off);
+            off += RIGID_STATE_LEN;
+            for c in ["x", "y", "z"] {
+                l.push(format!("{}.position.{c}", b.name), "m", TolClass::Length);
+            }
+            for c in ["w", "x", "y", "z"] {
+                l.push(format!("{}.orientation.{c}", b.name), "1", TolClass::Angle);
+            }
+            for c in ["x", "y", "z"] {
+                l.push(format!("{}.velocity.{c}", b.name), "m/s", TolClass::Velocity);
+            }
+            let wc = if b.spinning { TolClass::Spin } else { TolClass::AngularVelocity };
+            for c in ["x", "y", "z"] {
+                l.push(format!("{}.angular_velocity.{c}", b.name), "rad/s", wc);
+            }
+        }
+        for f in &self.flex {
+            l.flex_offset.push(off);
+            off += 2 * f.dofs();
+            for rate in [false, true] {
+                for n in &f.nodes {
+                    for (k, d) in NODE_DOF_NAMES.iter().enumerate() {
+                        let (unit, class) = match (k < 3, rate) {
+                            (true, false) => ("m", TolClass::Length),
+                            (false, false) => ("rad", TolClass::Angle),
+                            (true, true) => ("m/s", TolClass::Velocity),
+                            (false, true) => ("rad/s", TolClass::AngularVelocity),
+                        };
+                        let suffix = if rate { "_dot" } else { "" };
+                        l.push(format!("{}.{}.{d}{suffix}", f.name, n.name), unit, class);
+                    }
+                }
+            }
+        }
+        self.layout = l;
+    }
+}
+
+/// Where a recorded channel's value comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ChannelSource {
+    /// A state entry.
+    State(usize),
+    /// Spin angle (rad) of a speed profile.
+    SpinAngle(usize),
+    /// Spin speed (rad/s) of a speed profile.
+    SpinSpeed(usize),
+    /// Signal `k` of element `e`.
+    Element(usize, usize),
+}
+
+/// A channel the recorder can write.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Channel {
+    /// Dotted name, e.g. `disk.position.y` or `shaft_spring.force.y`.
+    pub name: String,
+    /// SI unit.
+    pub unit: String,
+    /// Where the value comes from.
+    pub source: ChannelSource,
+}
+
+/// Kinetic and potential energy of a model state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Energy {
+    /// Kinetic energy (J), including prescribed spins.
+    pub kinetic: f64,
+    /// Potential energy (J): flexible-body strain energy plus every element's potential.
+    pub potential: f64,
+}
+
+impl Energy {
+    /// Total mechanical energy.
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.potential
+    }
+}
+
+/// Per-evaluation scratch, allocated once.
+#[derive(Clone, Debug, Default)]
+struct Workspace {
+    rigid_kin: Vec<Kinematics>,
+    attached_kin: Vec<Kinematics>,
+    spins: Vec<Spin>,
+    loads: Loads,
+    flex_rhs: Vec<DVector<f64>>,
+}
+
+/// A compiled model: the immutable structure, its force elements, and scratch space.
+#[derive(Debug)]
+pub struct Model {
+    /// Bodies, joints, speeds and state layout.
+    pub structure: Structure,
+    /// Force elements, in evaluation order.
+    pub elements: Vec<Box<dyn ForceElement>>,
+    /// Name of each element (given, or `<type>#<index>`).
+    pub element_names: Vec<String>,
+    /// Signals each element publishes.
+    pub element_signals: Vec<Vec<SignalSpec>>,
+    ws: Workspace,
+    evaluations: u64,
+}
+
+impl Model {
+    /// Number of state entries.
+    pub fn state_len(&self) -> usize {
+        self.structure.layout.len()
+    }
+
+    /// Right-hand-side evaluations so far.
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    /// The initial state from every body's initial conditions.
+    pub fn initial_state(&self) -> Vec<f64> {
+        let s = &self.structure;
+        let mut y = vec![0.0; s.layout.len()];
+        for (b, &o) in s.rigid.iter().zip(&s.layout.rigid_offset) {
+            b.write_initial(&mut y[o..o + RIGID_STATE_LEN]);
+        }
+        for (f, &o) in s.flex.iter().zip(&s.layout.flex_offset) {
+            let n = f.dofs();
+            y[o..o + n].copy_from_slice(f.q0.as_slice());
+            y[o + n..o + 2 * n].copy_from_slice(f.v0.as_slice());
+        }
+        y
+    }
+
+    /// Project the state back onto its constraints after an accepted step: unit quaternions.
+    pub fn project(&self, y: &mut [f64]) {
+        for &o in &self.structure.layout.rigid_offset {
+            let q = quat_from_slice(&y[o + 3..o + 7]);
+            y[o + 3..o + 7].copy_from_slice(&quat_to_array(&q));
+        }
+    }
+
+    fn prepare(&mut self, t: f64, y: &[f64]) {
+        let s = &self.structure;
+        let ws = &mut self.ws;
+        for (spin, p) in ws.spins.iter_mut().zip(&s.speeds) {
+            *spin = p.at(t);
+        }
+        for (k, &o) in ws.rigid_kin.iter_mut().zip(&s.layout.rigid_offset) {
+            *k = RigidBody::kinematics(&y[o..o + RIGID_STATE_LEN]);
+        }
+        for (k, a) in ws.attached_kin.iter_mut().zip(&s.attached) {
+            let f = &s.flex[a.flex];
+            let o = s.layout.flex_offset[a.flex] + a.node * NODE_DOFS;
+            let n = f.dofs();
+            *k = AttachedBody::kinematics(
+                &f.nodes[a.node].position,
+                &y[o..o + NODE_DOFS],
+                &y[o + n..o + n + NODE_DOFS],
+                &ws.spins[a.speed],
+            );
+        }
+        ws.loads.clear();
+    }
+
+    fn apply_elements(&mut self, t: f64, y: &[f64]) {
+        let ctx = Context {
+            t,
+            structure: &self.structure,
+            y,
+            rigid: &self.ws.rigid_kin,
+            attached: &self.ws.attached_kin,
+            spins: &self.ws.spins,
+        };
+        for e in self.elements.iter_mut() {
+            e.apply(&ctx, &mut self.ws.loads);
+        }
+    }
+
+    /// dy/dt at (t, y). Allocates nothing.
+    pub fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.evaluations += 1;
+        self.prepare(t, y);
+        self.apply_elements(t, y);
+        let s = &self.structure;
+        let ws = &mut self.ws;
+        for (i, b) in s.rigid.iter().enumerate() {
+            let o = s.layout.rigid_offset[i];
+            let (f, tau) = ws.loads.rigid[i];
+            b.derivative(&y[o..o + RIGID_STATE_LEN], &f, &tau, &mut dy[o..o + RIGID_STATE_LEN]);
+        }
+        // Loads on attached bodies go to their host nodes (the spin torque to the drive).
+        for (i, a) in s.attached.iter().enumerate() {
+            let (f, tau) = ws.loads.attached[i];
+            let g = &mut ws.loads.flex[a.flex];
+            let b = a.node * NODE_DOFS;
+            g[b] += f.x;
+            g[b + 1] += f.y;
+            g[b + 2] += f.z;
+            g[b + 3] += tau.y;
+            g[b + 4] += tau.z;
+        }
+        for (i, fb) in s.flex.iter().enumerate() {
+            let o = s.layout.flex_offset[i];
+            let n = fb.dofs();
+            let q = nalgebra::DVectorView::from_slice(&y[o..o + n], n);
+            let v = nalgebra::DVectorView::from_slice(&y[o + n..o + 2 * n], n);
+            let rhs = &mut ws.flex_rhs[i];
+            rhs.copy_from(&ws.loads.flex[i]);
+            rhs.gemv(-1.0, &fb.stiffness, &q, 1.0);
+            rhs.gemv(-1.0, &fb.damping, &v, 1.0);
+            if let Some(sp) = fb.speed {
+                rhs.gemv(-ws.spins[sp].speed, &fb.gyroscopic, &v, 1.0);
+            }
+            for si in &fb.spinning {
+                let b = si.node * NODE_DOFS;
+                let h = si.polar * ws.spins[si.speed].speed;
+                rhs[b + 3] -= h * v[b + 4];
+                rhs[b + 4] += h * v[b + 3];
+            }
+            fb.solve_mass(rhs);
+            dy[o..o + n].copy_from_slice(&y[o + n..o + 2 * n]);
+            dy[o + n..o + 2 * n].copy_from_slice(rhs.as_slice());
+        }
+    }
+
+    /// Kinetic and potential energy at (t, y).
+    pub fn energy(&mut self, t: f64, y: &[f64]) -> Energy {
+        self.prepare(t, y);
+        let s = &self.structure;
+        let mut kinetic = 0.0;
+        let mut potential = 0.0;
+        for (b, &o) in s.rigid.iter().zip(&s.layout.rigid_offset) {
+            kinetic += b.kinetic_energy(&y[o..o + RIGID_STATE_LEN]);
+        }
+        for (i, f) in s.flex.iter().enumerate() {
+            let o = s.layout.flex_offset[i];
+            let n = f.dofs();
+            let q = nalgebra::DVectorView::from_slice(&y[o..o + n], n);
+            let v = nalgebra::DVectorView::from_slice(&y[o + n..o + 2 * n], n);
+            kinetic += 0.5 * v.dot(&(&f.mass * v));
+            potential += 0.5 * q.dot(&(&f.stiffness * q));
+        }
+        for a in &s.attached {
+            kinetic += 0.5 * a.polar_inertia * self.ws.spins[a.speed].speed.powi(2);
+        }
+        let ctx = Context {
+            t,
+            structure: &self.structure,
+            y,
+            rigid: &self.ws.rigid_kin,
+            attached: &self.ws.attached_kin,
+            spins: &self.ws.spins,
+        };
+        for e in &self.elements {
+            potential += e.potential_energy(&ctx);
+        }
+        Energy { kinetic, potential }
+    }
+
+    /// Every channel the recorder can write.
+    pub fn channels(&self) -> Vec<Channel> {
+        let s = &self.structure;
+        let mut v: Vec<Channel> = s
+            .layout
+            .names
+            .iter()
+            .zip(&s.layout.units)
+            .enumerate()
+            .map(|(i, (n, u))| Channel {
+                name: n.clone(),
+                unit: u.to_string(),
+                source: ChannelSource::State(i),
+            })
+            .collect();
+        for a in &s.attached {
+            v.push(Channel {
+                name: format!("{}.spin_angle", a.name),
+                unit: "rad".into(),
+                source: ChannelSource::SpinAngle(a.speed),
+            });
+            v.push(Channel {
+                name: format!("{}.spin_speed", a.name),
+                unit: "rad/s".into(),
+                source: ChannelSource::SpinSpeed(a.speed),
+            });
+        }
+        for f in &s.flex {
+            if let Some(sp) = f.speed {
+                v.push(Channel {
+                    name: format!("{}.spin_speed", f.name),
+                    unit: "rad/s".into(),
+                    source: ChannelSource::SpinSpeed(sp),
+                });
+            }
+        }
+        for (e, (name, sigs)) in self.element_names.iter().zip(&self.element_signals).enumerate() {
+            for (k, sig) in sigs.iter().enumerate() {
+                v.push(Channel {
+                    name: format!("{name}.{}", sig.name),
+                    unit: sig.unit.clone(),
+                    source: ChannelSource::Element(e, k),
+                });
+            }
+        }
+        v
+    }
+
+    /// Evaluate channels at (t, y). Element signals come from an evaluation at (t, y), so
+    /// this costs one right-hand side when any is requested (not counted in the statistics).
+    pub fn read_channels(&mut self, t: f64, y: &[f64], channels: &[Channel], out: &mut [f64], sig_buf: &mut Vec<f64>) {
+        let needs_elements = channels.iter().any(|c| matches!(c.source, ChannelSource::Element(..)));
+        if needs_elements {
+            self.prepare(t, y);
+            self.apply_elements(t, y);
+        }
+        let mut last_element = usize::MAX;
+        for (c, o) in channels.iter().zip(out.iter_mut()) {
+            *o = match c.source {
+                ChannelSource::State(i) => y[i],
+                ChannelSource::SpinAngle(p) => self.structure.speeds[p].at(t).angle,
+                ChannelSource::SpinSpeed(p) => self.structure.speeds[p].at(t).speed,
+                ChannelSource::Element(e, k) => {
+                    if e != last_element {
+                        sig_buf.clear();
+                        sig_buf.resize(self.element_signals[e].len(), 0.0);
+                        self.elements[e].write_signals(sig_buf);
+                        last_element = e;
+                    }
+                    sig_buf[k]
+                }
+            };
+        }
+    }
+}

@@ -1,0 +1,124 @@
+//! Command-line interface: `raceway run SCENE --out DIR [--duration T] [--set k=v]...`.
+
+use anyhow::{Context as _, Result, bail};
+use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use raceway_core::scene::{LoadedScene, Override};
+use raceway_core::sim::{self, Progress, RunOptions};
+use raceway_core::units::Time;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// raceway — simulate rolling-element machines (ball bearings, cages, elastic rotors) in time.
+///
+/// A scene file (TOML) describes the machine: bodies, joints, force elements, and what to
+/// record. Every dimensional value carries its unit ("12.3 mm", "5400 rpm", "1180 N").
+///
+/// Start with:   raceway run scenes/quickstart-jeffcott.toml --out out/quickstart
+#[derive(Parser, Debug)]
+#[command(name = "raceway", version, about, long_about, after_help = "Run `raceway <COMMAND> --help` for the options of each command.")]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Integrate a scene in time and record its outputs.
+    ///
+    /// Writes DIR/channels.npy (rows = samples, column 0 = time; numpy.load reads it),
+    /// DIR/index.json (the name and unit of every column) and DIR/summary.json (scene,
+    /// options, solver statistics, wall time, status). If the run fails, everything recorded
+    /// up to the failure is kept and the exit code is 2.
+    Run {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Output directory (created if missing).
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Simulated time, overriding the scene's `simulation.duration`, e.g. "0.2 s".
+        #[arg(long)]
+        duration: Option<String>,
+        /// Override a scene value: `--set simulation.rtol=1e-9`, `--set disk.mass="3 kg"`,
+        /// `--set component.0.mass=3kg`. Repeatable.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// No progress bar.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+}
+
+fn parse_overrides(set: &[String]) -> Result<Vec<Override>> {
+    set.iter().map(|s| Override::parse(s).map_err(anyhow::Error::msg)).collect()
+}
+
+/// Load a scene, turning its error into one readable line.
+pub fn load_scene(path: &std::path::Path, set: &[String]) -> Result<LoadedScene> {
+    let overrides = parse_overrides(set)?;
+    LoadedScene::from_file(path, &overrides).map_err(|e| anyhow::anyhow!("{e}"))
+}
+
+fn run(scene: PathBuf, out: PathBuf, duration: Option<String>, set: Vec<String>, quiet: bool) -> Result<ExitCode> {
+    let loaded = load_scene(&scene, &set)?;
+    let duration = match duration {
+        Some(d) => {
+            let t = Time::parse(&d).map_err(|e| anyhow::anyhow!("--duration: {e}"))?;
+            if t.value() <= 0.0 {
+                bail!("--duration must be positive");
+            }
+            Some(t.value())
+        }
+        None => None,
+    };
+    let show = !quiet && std::io::stderr().is_terminal();
+    let bar = ProgressBar::with_draw_target(Some(10_000), if show { ProgressDrawTarget::stderr() } else { ProgressDrawTarget::hidden() });
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} [{bar:40}] {percent:>3}%  {msg}  wall {elapsed_precise}  ETA {eta}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    let mut cb = |p: Progress| {
+        bar.set_position((p.t / p.t_end * 10_000.0) as u64);
+        bar.set_message(format!("t = {:.4} / {:.4} s  steps {}", p.t, p.t_end, p.stats.steps));
+    };
+    let result = sim::run(&loaded, RunOptions { out_dir: out.clone(), duration, progress: Some(&mut cb) });
+    bar.finish_and_clear();
+    match result {
+        Ok(s) => {
+            eprintln!(
+                "completed t = {} s in {:.2} s wall: {} steps ({} rejected), {} right-hand sides; {} samples of {} channels in {}",
+                s.t_end,
+                s.wall_time_s,
+                s.solver.steps,
+                s.solver.rejected,
+                s.solver.rhs_evaluations,
+                s.samples,
+                s.channels,
+                out.display()
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e @ sim::RunError::Solver { .. }) => {
+            eprintln!("error: the run failed: {e}");
+            Ok(ExitCode::from(2))
+        }
+        Err(e) => Err(e).with_context(|| format!("cannot run {}", scene.display())),
+    }
+}
+
+/// Entry point of the binary.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let r = match cli.command {
+        Command::Run { scene, out, duration, set, quiet } => run(scene, out, duration, set, quiet),
+    };
+    match r {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
