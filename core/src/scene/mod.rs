@@ -37,7 +37,7 @@ pub enum Method {
 }
 
 fn default_rtol() -> f64 {
-    1e-8
+    1e-9
 }
 
 /// Absolute tolerances per kind of state entry.
@@ -308,7 +308,8 @@ fn type_first(v: &mut toml::Value) {
 
 /// Clean up serde's wording for users.
 fn friendly(msg: &str) -> String {
-    let mut m = msg.to_string();
+    // toml's value deserializer appends "in `key`" lines; the key path is reported separately.
+    let mut m = msg.split("\n\nin `").next().unwrap_or(msg).trim().to_string();
     if let Some(rest) = m.strip_prefix("unknown variant") {
         m = format!("unknown type{rest}");
     }
@@ -367,7 +368,7 @@ impl LoadedScene {
         };
         loaded.scene = serde_path_to_error::deserialize(value).map_err(|e| {
             let key = serde_path(e.path());
-            loaded.error(&key, friendly(&e.inner().to_string()))
+            loaded.error(&key, friendly(e.inner().message()))
         })?;
         loaded.validate()?;
         Ok(loaded)
@@ -453,7 +454,7 @@ impl LoadedScene {
             type_first(&mut raw);
             let e: Box<dyn ForceElement> = serde_path_to_error::deserialize(raw).map_err(|err| {
                 let inner = serde_path(err.path());
-                self.error(&if inner.is_empty() { key.clone() } else { format!("{key}.{inner}") }, friendly(&err.inner().to_string()))
+                self.error(&if inner.is_empty() { key.clone() } else { format!("{key}.{inner}") }, friendly(err.inner().message()))
             })?;
             b.add_element(e);
         }

@@ -78,6 +78,7 @@ pub struct Dopri5 {
     cont: [Vec<f64>; 5],
     err_old: f64,
     rejected_last: bool,
+    non_finite: Option<usize>,
     stats: Stats,
 }
 
@@ -99,6 +100,7 @@ impl Dopri5 {
             cont: [y0.to_vec(), z(), z(), z(), z()],
             err_old: 1e-4,
             rejected_last: false,
+            non_finite: None,
             stats: Stats::default(),
         };
         check_limits(t0, &s.y, &s.opts.limits)?;
@@ -185,6 +187,9 @@ impl Dopri5 {
             }
             let floor = self.opts.h_min.max(16.0 * f64::EPSILON * self.t.abs().max(1e-300));
             if h < floor {
+                if let Some(index) = self.non_finite {
+                    return Err(SolverError::NonFinite { t: self.t, index });
+                }
                 let index = self.worst_entry();
                 return Err(SolverError::StepTooSmall { t: self.t, h, index });
             }
@@ -217,15 +222,20 @@ impl Dopri5 {
             }
             sys.rhs(t + h, yn, k7);
             self.stats.rhs_evaluations += 6;
-            let mut err = 0.0;
+            // Max norm: the state mixes many bodies, and an RMS would let the quiet ones
+            // (balls far from load, constant quaternions) dilute the error of the active ones.
+            let mut err = 0.0f64;
             for i in 0..n {
                 let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
                 let sc = self.opts.atol[i] + self.opts.rtol * y[i].abs().max(yn[i].abs());
-                err += (e / sc).powi(2);
+                let r = (e / sc).abs();
+                // f64::max ignores NaN; a non-finite entry must reject the step.
+                err = if r.is_finite() { err.max(r) } else { f64::INFINITY };
             }
-            let err = (err / n.max(1) as f64).sqrt();
             if !err.is_finite() {
-                // A step so large the stages left the physical range: shrink hard and retry.
+                // Either a step so large the stages left the physical range (shrink hard and
+                // retry), or a force that is not finite there (reported at the floor).
+                self.non_finite = self.k.iter().find_map(|k| first_non_finite(k)).or(first_non_finite(&self.y_new));
                 self.stats.rejected += 1;
                 self.rejected_last = true;
                 self.h = h * 0.1;
@@ -240,6 +250,7 @@ impl Dopri5 {
                 }
                 self.err_old = err.max(1e-4);
                 self.rejected_last = false;
+                self.non_finite = None;
                 // dense output coefficients
                 for i in 0..n {
                     let ydiff = yn[i] - y[i];

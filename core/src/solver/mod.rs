@@ -2,8 +2,8 @@
 //!
 //! - [`Dopri5`]: the explicit Dormand–Prince 5(4) pair (Dormand & Prince 1980) with the PI step
 //!   control and the 4th-order continuous extension of Hairer, Nørsett & Wanner, *Solving
-//!   Ordinary Differential Equations I*, §II.4–II.6. The error norm is the RMS of each entry's
-//!   error over atol_i + rtol·max(|y_i|, |y_new,i|), with a per-entry absolute tolerance chosen
+//!   Ordinary Differential Equations I*, §II.4–II.6. The error norm is the largest (max norm) of each
+//!   entry's error over atol_i + rtol·max(|y_i|, |y_new,i|), with a per-entry absolute tolerance chosen
 //!   by the entry's kind (length, angle, speed, spin speed).
 //! - [`Rk4`]: classical fixed-step Runge–Kutta 4 with cubic Hermite dense output.
 //!

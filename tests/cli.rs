@@ -1,0 +1,61 @@
+//! The `raceway` binary as a user meets it: the quickstart runs, writes its files, obeys
+//! `--duration` and `--set`, and a bad scene gives one clear line and a failing exit code.
+
+use std::process::Command;
+
+fn raceway() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_raceway"))
+}
+
+fn scene(name: &str) -> String {
+    format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn quickstart_runs_and_writes_its_outputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = raceway()
+        .args(["run", &scene("quickstart-jeffcott.toml"), "--out"])
+        .arg(dir.path())
+        .args(["--duration", "0.2 s", "--set", "output.rate=\"1 kHz\""])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("completed t = 0.2 s"), "{stderr}");
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["status"], "completed");
+    assert_eq!(summary["samples"], 201);
+    assert!(summary["solver"]["steps"].as_u64().unwrap() > 10);
+    assert!(summary["solver"]["rhs_evaluations"].as_u64().unwrap() > 60);
+    assert!(summary["wall_time_s"].as_f64().unwrap() >= 0.0);
+    assert_eq!(summary["scene"]["output"]["rate"], "1 kHz", "the summary echoes the scene after --set");
+    let (rows, cols, _) = raceway_core::record::read_npy(&dir.path().join("channels.npy")).unwrap();
+    assert_eq!((rows, cols), (201, 6));
+}
+
+#[test]
+fn a_bad_scene_fails_with_file_line_and_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    let text = std::fs::read_to_string(scene("quickstart-jeffcott.toml")).unwrap().replace("mass = \"0.8158 kg\"", "mass = 0.8158");
+    std::fs::write(&bad, text).unwrap();
+    let out = raceway().arg("run").arg(&bad).arg("--out").arg(dir.path().join("o")).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.starts_with("error: "), "{stderr}");
+    assert!(stderr.contains("bad.toml:") && stderr.contains("`component[0].mass`") && stderr.contains("bare number"), "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "one line, no backtrace: {stderr}");
+    assert!(!stderr.contains("panicked"));
+}
+
+#[test]
+fn help_explains_the_run_command() {
+    let out = raceway().arg("--help").output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success());
+    assert!(text.contains("run") && text.contains("quickstart"), "{text}");
+    let out = raceway().args(["run", "--help"]).output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("--set") && text.contains("--duration") && text.contains("channels.npy"), "{text}");
+}

@@ -1,0 +1,61 @@
+//! Helpers shared by the integration tests: build a model from scene text and integrate it
+//! with the scene's own options, sampling through dense output.
+#![allow(dead_code)]
+
+use raceway_core::model::Model;
+use raceway_core::scene::{LoadedScene, Override};
+use raceway_core::sim::make_integrator;
+
+/// Load scene text (panics with the scene error, which is what a test wants to see).
+pub fn load(text: &str) -> LoadedScene {
+    LoadedScene::from_str(text, "test.toml", std::path::PathBuf::new(), &[]).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Load with `--set` overrides.
+pub fn load_with(text: &str, sets: &[&str]) -> LoadedScene {
+    let o: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+    LoadedScene::from_str(text, "test.toml", std::path::PathBuf::new(), &o).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Integrate a loaded scene to its duration; call `f(t, y, model)` at every sample time
+/// `k·dt` (dense output). Returns the model and the final state.
+pub fn integrate(scene: &LoadedScene, dt: f64, mut f: impl FnMut(f64, &[f64], &mut Model)) -> (Model, Vec<f64>, raceway_core::solver::Stats) {
+    let mut model = scene.build().unwrap_or_else(|e| panic!("{e}"));
+    let y0 = model.initial_state();
+    let t_end = scene.scene.simulation.duration.value();
+    let mut integ = make_integrator(&mut model, &scene.scene.simulation, &y0).expect("start");
+    let mut k = 0u64;
+    let mut y = vec![0.0; y0.len()];
+    f(0.0, &y0, &mut model);
+    k += 1;
+    while integ.t() < t_end {
+        integ.step(&mut model, t_end).unwrap_or_else(|e| panic!("{e}"));
+        while (k as f64) * dt <= integ.t() * (1.0 + 1e-14) {
+            let ts = k as f64 * dt;
+            integ.dense(ts, &mut y);
+            f(ts, &y, &mut model);
+            k += 1;
+        }
+    }
+    let stats = integ.stats();
+    (model, integ.y().to_vec(), stats)
+}
+
+/// Least-squares fit of a·cos(ωt) + b·sin(ωt) + c to samples; returns (a, b, c).
+pub fn fit_harmonic(t: &[f64], x: &[f64], w: f64) -> (f64, f64, f64) {
+    // normal equations of a 3×3 system
+    let mut m = [[0.0f64; 3]; 3];
+    let mut r = [0.0f64; 3];
+    for (&ti, &xi) in t.iter().zip(x) {
+        let basis = [(w * ti).cos(), (w * ti).sin(), 1.0];
+        for i in 0..3 {
+            r[i] += basis[i] * xi;
+            for j in 0..3 {
+                m[i][j] += basis[i] * basis[j];
+            }
+        }
+    }
+    let mm = nalgebra::Matrix3::from_fn(|i, j| m[i][j]);
+    let s = mm.lu().solve(&nalgebra::Vector3::new(r[0], r[1], r[2])).expect("well-posed fit");
+    (s[0], s[1], s[2])
+}
