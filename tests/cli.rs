@@ -23,7 +23,8 @@ fn quickstart_runs_and_writes_its_outputs() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert!(stderr.contains("completed t = 0.2 s"), "{stderr}");
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["status"], "completed");
     assert_eq!(summary["samples"], 201);
     assert!(summary["solver"]["steps"].as_u64().unwrap() > 10);
@@ -38,13 +39,20 @@ fn quickstart_runs_and_writes_its_outputs() {
 fn a_bad_scene_fails_with_file_line_and_key() {
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.toml");
-    let text = std::fs::read_to_string(scene("quickstart-jeffcott.toml")).unwrap().replace("mass = \"0.8158 kg\"", "mass = 0.8158");
+    let text = std::fs::read_to_string(scene("quickstart-jeffcott.toml"))
+        .unwrap()
+        .replace("mass = \"0.8158 kg\"", "mass = 0.8158");
     std::fs::write(&bad, text).unwrap();
     let out = raceway().arg("run").arg(&bad).arg("--out").arg(dir.path().join("o")).output().unwrap();
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.starts_with("error: "), "{stderr}");
-    assert!(stderr.contains("bad.toml:") && stderr.contains("`component[0].mass`") && stderr.contains("bare number"), "{stderr}");
+    assert!(
+        stderr.contains("bad.toml:")
+            && stderr.contains("`component[0].mass`")
+            && stderr.contains("bare number"),
+        "{stderr}"
+    );
     assert_eq!(stderr.lines().count(), 1, "one line, no backtrace: {stderr}");
     assert!(!stderr.contains("panicked"));
 }

@@ -85,7 +85,8 @@ fn element_defined_in_a_test_is_loaded_by_its_tag() {
     // Reference: m·v̇ = −c·v ⇒ v(t) = v0·e^(−c t/m). Tolerance 1e-7 relative.
     let s = common::load(&scene(""));
     let dir = tempfile::tempdir().unwrap();
-    let summary = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None }).unwrap();
+    let summary =
+        run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None }).unwrap();
     assert_eq!(summary.status, "completed");
     let (rows, cols, data) = read_npy(&dir.path().join("channels.npy")).unwrap();
     assert_eq!((rows, cols), (201, 3), "samples at 100 Hz over 2 s plus t = 0; time + 2 channels");
@@ -96,7 +97,8 @@ fn element_defined_in_a_test_is_loaded_by_its_tag() {
         assert!((v - exact).abs() < 1e-7 * exact, "t = {t}: v = {v}, exact {exact}");
         assert!((f + 0.5 * v).abs() < 1e-9, "the published signal is the force at the sample");
     }
-    let index: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("index.json")).unwrap()).unwrap();
+    let index: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("index.json")).unwrap()).unwrap();
     assert_eq!(index["columns"][2]["name"], "drag.force_x");
     assert_eq!(index["columns"][2]["unit"], "N");
     assert_eq!(index["rows"], 201);
@@ -106,11 +108,13 @@ fn element_defined_in_a_test_is_loaded_by_its_tag() {
 fn a_nan_stops_the_run_and_keeps_the_record() {
     let s = common::load(&scene("poison_after = \"0.5 s\""));
     let dir = tempfile::tempdir().unwrap();
-    let err = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None }).unwrap_err();
+    let err = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None })
+        .unwrap_err();
     let RunError::Solver { message, t, .. } = &err else { panic!("expected a solver failure, got {err}") };
     assert!(message.contains("puck.velocity.x") && message.contains("not finite"), "{message}");
     assert!((0.4..=0.6).contains(t), "failed at t = {t}");
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["status"], "failed");
     assert!(summary["message"].as_str().unwrap().contains("puck.velocity.x"));
     let (rows, _, _) = read_npy(&dir.path().join("channels.npy")).unwrap();
@@ -119,23 +123,31 @@ fn a_nan_stops_the_run_and_keeps_the_record() {
 
 #[test]
 fn a_blow_up_names_the_entry_and_its_limit() {
-    let text = scene("").replace("\"3 m/s\"", "\"3 m/s\"").replace("[[element]]\ntype = \"test_linear_drag\"", "[[element]]\ntype = \"point_force\"\nforce = [\"1e6 N\", \"0 N\", \"0 N\"]\n\n[[element]]\ntype = \"test_linear_drag\"");
-    let text = text.replace("type = \"point_force\"\n", "type = \"point_force\"\nbody = \"puck\"\n");
+    let push =
+        "[[element]]\ntype = \"point_force\"\nbody = \"puck\"\nforce = [\"1e6 N\", \"0 N\", \"0 N\"]\n";
+    let text = scene("") + push;
     let s = LoadedScene::from_str(&text, "blow.toml", Default::default(), &[]).unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let err = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None }).unwrap_err();
+    let err = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None })
+        .unwrap_err();
     let msg = err.to_string();
     // v = F t/m reaches the default 1e4 m/s limit at t ≈ 0.02 s; position stays small.
-    assert!(msg.contains("blew up") && msg.contains("puck.velocity.x") && msg.contains("1.0000e4 m/s"), "{msg}");
+    assert!(
+        msg.contains("blew up") && msg.contains("puck.velocity.x") && msg.contains("1.0000e4 m/s"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn a_step_below_the_floor_stops_the_run() {
     // A 1e12 N/m spring needs steps of ~1e-6 s; a 1 ms floor cannot follow it.
-    let text = scene("").replace("[simulation]\nduration = \"2 s\"", "[simulation]\nduration = \"2 s\"\nmin_step = \"1 ms\"")
+    let text = scene("")
+        .replace("[simulation]\nduration = \"2 s\"", "[simulation]\nduration = \"2 s\"\nmin_step = \"1 ms\"")
         + "\n[[element]]\ntype = \"spring_damper\"\na = \"ground\"\nb = \"puck\"\nstiffness = { x = \"1e12 N/m\" }\n";
     let s = common::load(&text);
     let dir = tempfile::tempdir().unwrap();
-    let msg = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None }).unwrap_err().to_string();
+    let msg = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None })
+        .unwrap_err()
+        .to_string();
     assert!(msg.contains("below the floor") && msg.contains("puck."), "{msg}");
 }

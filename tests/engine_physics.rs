@@ -40,8 +40,8 @@ damping = {{ x = "{damping}" }}
 fn max_oscillator_error(scene: &str, c: f64) -> f64 {
     let s = load(scene);
     let (m, k, v0) = (1.0, 4.0 * PI * PI, 1.0);
-    let w = (k / m as f64).sqrt();
-    let zeta = c / (2.0 * (k * m as f64).sqrt());
+    let w = (k / m).sqrt();
+    let zeta = c / (2.0 * (k * m).sqrt());
     let wd = w * (1.0 - zeta * zeta).sqrt();
     let amplitude = v0 / w;
     let mut worst = 0.0f64;
@@ -62,7 +62,7 @@ fn harmonic_oscillator_matches_closed_form_over_100_periods() {
 fn damped_oscillator_matches_closed_form_over_100_periods() {
     // ζ = 0.002: the amplitude decays to e^(−0.4π·100/…) ≈ 28 % over the run, so the whole
     // range is exercised.
-    let c = 2.0 * 0.002 * (4.0 * PI * PI as f64).sqrt();
+    let c = 2.0 * 0.002 * (4.0 * PI * PI).sqrt();
     let err = max_oscillator_error(&oscillator("", &format!("{c} N s/m")), c);
     assert!(err < 1e-6, "max relative position error {err:.3e} over 100 periods");
 }
@@ -171,8 +171,14 @@ fn symmetric_top_precesses_at_the_analytic_rate() {
     let t_end = *times.last().unwrap();
     let measured_space = (us.last().unwrap() - us[0]) / t_end;
     let measured_body = (ub.last().unwrap() - ub[0]) / t_end;
-    assert!((measured_space - rate_space).abs() / rate_space < 1e-6, "space precession {measured_space} vs {rate_space}");
-    assert!((measured_body - rate_body).abs() / rate_body < 1e-6, "body precession {measured_body} vs {rate_body}");
+    assert!(
+        (measured_space - rate_space).abs() / rate_space < 1e-6,
+        "space precession {measured_space} vs {rate_space}"
+    );
+    assert!(
+        (measured_body - rate_body).abs() / rate_body < 1e-6,
+        "body precession {measured_body} vs {rate_body}"
+    );
 }
 
 fn jeffcott(speed_rpm: f64) -> String {
@@ -265,7 +271,15 @@ fn jeffcott_on_node(damped: bool, hub_polar: f64, unbalance: bool) -> String {
     let cdiag = if damped { [50.0, 22.8, 22.8, 0.01, 0.01] } else { [0.0; 5] };
     let mat = |d: [f64; 5]| {
         let rows: Vec<String> = (0..5)
-            .map(|i| format!("[{}]", (0..5).map(|j| if i == j { format!("{:e}", d[i]) } else { "0.0".into() }).collect::<Vec<_>>().join(", ")))
+            .map(|i| {
+                format!(
+                    "[{}]",
+                    (0..5)
+                        .map(|j| if i == j { format!("{:e}", d[i]) } else { "0.0".into() })
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            })
             .collect();
         format!("[{}]", rows.join(", "))
     };
@@ -295,7 +309,11 @@ diametral_inertia = "0 kg m^2"
         mat(diag),
         mat(kdiag),
         mat(cdiag),
-        if unbalance { "[[element]]\ntype = \"unbalance\"\nbody = \"rotor.n0\"\nmass_eccentricity = \"26.1 g mm\"\nphase = \"30 deg\"\n" } else { "" }
+        if unbalance {
+            "[[element]]\ntype = \"unbalance\"\nbody = \"rotor.n0\"\nmass_eccentricity = \"26.1 g mm\"\nphase = \"30 deg\"\n"
+        } else {
+            ""
+        }
     )
 }
 
@@ -312,7 +330,8 @@ fn gyroscopic_terms_do_no_work() {
     // Reference: gyroscopic forces Ω·G·q̇ are skew-symmetric and do no work, so an undamped
     // spinning node with tilt stiffness and an attached spinning disk conserves
     // ½q̇ᵀMq̇ + ½qᵀKq exactly. Started with a tilt rate. Tolerance 1e-8 relative.
-    let scene = jeffcott_on_node(false, 5e-4, false).replace("duration = \"1.5 s\"", "duration = \"0.5 s\"\nrtol = 1e-11");
+    let scene = jeffcott_on_node(false, 5e-4, false)
+        .replace("duration = \"1.5 s\"", "duration = \"0.5 s\"\nrtol = 1e-11");
     let s = load(&scene);
     let mut model = s.build().unwrap();
     let mut y0 = model.initial_state();
@@ -340,4 +359,3 @@ fn scene_set_override_changes_the_model() {
     assert_eq!(m.structure.rigid[0].mass, 2.0);
     let BodyRef::Rigid(_) = m.structure.find("disk").unwrap() else { panic!("disk should be rigid") };
 }
-

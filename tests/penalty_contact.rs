@@ -48,7 +48,11 @@ fn ball_comes_to_rest_at_the_static_penetration() {
     let (_, y, _) = integrate(&s, 0.1, |_, _, _| {});
     let delta = (0.1 * 9.80665 / 1e8f64).powf(2.0 / 3.0);
     let z_expected = 0.01 - delta;
-    assert!((y[2] - z_expected).abs() < 1e-4 * delta, "rest height {} vs {z_expected} (δ = {delta:.4e} m)", y[2]);
+    assert!(
+        (y[2] - z_expected).abs() < 1e-4 * delta,
+        "rest height {} vs {z_expected} (δ = {delta:.4e} m)",
+        y[2]
+    );
 }
 
 #[test]

@@ -69,8 +69,11 @@ impl Component for RigidBodyComponent {
         body.spinning = self.spinning;
         if let Some(o) = &self.orientation {
             let axis = Vec3::from(o.axis);
-            if !(axis.norm() > 0.0) {
-                return Err(BuildError::at("orientation.axis", "rotation axis must not be zero"));
+            if !axis.iter().all(|v| v.is_finite()) || axis.norm() <= 0.0 {
+                return Err(BuildError::at(
+                    "orientation.axis",
+                    "rotation axis must be a finite, non-zero vector",
+                ));
             }
             body.orientation = Quat::from_axis_angle(&Unit::new_normalize(axis), o.angle.value());
         }
@@ -118,7 +121,11 @@ pub struct FlexibleBodyComponent {
 
 fn matrix(key: &str, rows: &[Vec<f64>], n: usize) -> Result<DMatrix<f64>, BuildError> {
     if rows.len() != n || rows.iter().any(|r| r.len() != n) {
-        return Err(BuildError::at(key, format!("must be {n}×{n} ({NODE_DOFS} DOF per node), found {} rows", rows.len())));
+        let found = match rows.iter().position(|r| r.len() != n) {
+            Some(i) if rows.len() == n => format!("row {i} has {} entries", rows[i].len()),
+            _ => format!("found {} rows", rows.len()),
+        };
+        return Err(BuildError::at(key, format!("must be {n}×{n} ({NODE_DOFS} DOF per node): {found}")));
     }
     Ok(DMatrix::from_fn(n, n, |i, j| rows[i][j]))
 }
@@ -127,13 +134,19 @@ fn matrix(key: &str, rows: &[Vec<f64>], n: usize) -> Result<DMatrix<f64>, BuildE
 impl Component for FlexibleBodyComponent {
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         if self.matrices_in != "SI" {
-            return Err(BuildError::at("matrices_in", format!("only \"SI\" is supported, found \"{}\"", self.matrices_in)));
+            return Err(BuildError::at(
+                "matrices_in",
+                format!("only \"SI\" is supported, found \"{}\"", self.matrices_in),
+            ));
         }
         let n = self.nodes.len() * NODE_DOFS;
         let nodes = self
             .nodes
             .iter()
-            .map(|s| FlexNode { name: s.name.clone(), position: Vec3::new(s.position[0].value(), s.position[1].value(), s.position[2].value()) })
+            .map(|s| FlexNode {
+                name: s.name.clone(),
+                position: Vec3::new(s.position[0].value(), s.position[1].value(), s.position[2].value()),
+            })
             .collect();
         let zero = DMatrix::zeros(n, n);
         let m = matrix("mass", &self.mass, n)?;
@@ -178,10 +191,22 @@ impl Component for AttachedBodyComponent {
                 .flat_map(|f| f.nodes.iter().map(move |n| format!("`{}.{}`", f.name, n.name)))
                 .take(12)
                 .collect();
-            BuildError::at("host", format!("no node named `{}`: nodes are written `body.node`, e.g. {}", self.host, nodes.join(", ")))
+            let hint = if nodes.is_empty() {
+                "no flexible body is defined before this component: list the host body first".to_string()
+            } else {
+                format!("nodes are written `body.node`, e.g. {}", nodes.join(", "))
+            };
+            BuildError::at("host", format!("no node named `{}`: {hint}", self.host))
         })?;
         let speed = self.speed.map(|p| b.add_speed(p));
-        b.add_attached(&self.name, host, self.mass.value(), self.polar_inertia.value(), self.diametral_inertia.value(), speed)?;
+        b.add_attached(
+            &self.name,
+            host,
+            self.mass.value(),
+            self.polar_inertia.value(),
+            self.diametral_inertia.value(),
+            speed,
+        )?;
         Ok(())
     }
 }

@@ -68,7 +68,7 @@ pub struct RunSummary {
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
     /// The scene is wrong.
-    #[error("{0}")]
+    #[error(transparent)]
     Scene(#[from] SceneError),
     /// Output could not be written.
     #[error("cannot write output in {dir}: {source}")]
@@ -99,10 +99,14 @@ pub fn tolerances(model: &Model, sim: &SimulationOptions) -> (Vec<f64>, Vec<f64>
 }
 
 /// Create the integrator the options ask for, starting at (0, y0).
-pub fn make_integrator(model: &mut Model, sim: &SimulationOptions, y0: &[f64]) -> Result<Integrator, SolverError> {
+pub fn make_integrator(
+    model: &mut Model,
+    sim: &SimulationOptions,
+    y0: &[f64],
+) -> Result<Integrator, SolverError> {
     let (atol, limits) = tolerances(model, sim);
     Ok(match sim.method {
-        Method::Dopri5 => Integrator::Dopri5(Dopri5::new(
+        Method::Dopri5 => Integrator::Dopri5(Box::new(Dopri5::new(
             model,
             0.0,
             y0,
@@ -114,8 +118,10 @@ pub fn make_integrator(model: &mut Model, sim: &SimulationOptions, y0: &[f64]) -
                 h_max: sim.max_step.map_or(f64::INFINITY, |h| h.value()),
                 h_min: sim.min_step.map_or(0.0, |h| h.value()),
             },
-        )?),
-        Method::Rk4 => Integrator::Rk4(Rk4::new(model, 0.0, y0, sim.step.map_or(1e-5, |h| h.value()), limits)?),
+        )?)),
+        Method::Rk4 => {
+            Integrator::Rk4(Box::new(Rk4::new(model, 0.0, y0, sim.step.map_or(1e-5, |h| h.value()), limits)?))
+        }
     })
 }
 
@@ -125,16 +131,24 @@ pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError
     let sim = &scene.scene.simulation;
     let out = &scene.scene.output;
     let t_end = opts.duration.unwrap_or(sim.duration.value());
-    if !(t_end > 0.0) {
+    if t_end.is_nan() || t_end <= 0.0 {
         return Err(scene.error("simulation.duration", "the duration must be positive").into());
     }
-    let channels = select_channels(&model.channels(), &out.channels).map_err(|m| scene.error("output.channels", m))?;
+    let channels =
+        select_channels(&model.channels(), &out.channels).map_err(|m| scene.error("output.channels", m))?;
     let io_err = |dir: &Path| {
         let dir = dir.display().to_string();
         move |source| RunError::Io { dir: dir.clone(), source }
     };
     let dir = opts.out_dir.clone();
-    let mut recorder = Recorder::create(&dir, channels, out.rate.value(), out.start.map_or(0.0, |t| t.value()), model.state_len()).map_err(io_err(&dir))?;
+    let mut recorder = Recorder::create(
+        &dir,
+        channels,
+        out.rate.value(),
+        out.start.map_or(0.0, |t| t.value()),
+        model.state_len(),
+    )
+    .map_err(io_err(&dir))?;
 
     let y0 = model.initial_state();
     let started = Instant::now();
@@ -201,7 +215,12 @@ pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError
     let text = serde_json::to_string_pretty(&summary).expect("summary serialises") + "\n";
     std::fs::write(dir.join("summary.json"), text).map_err(io_err(&dir))?;
     match failure {
-        Some(message) => Err(RunError::Solver { message, t: summary.t_reached, dir: dir.display().to_string(), summary: Box::new(summary) }),
+        Some(message) => Err(RunError::Solver {
+            message,
+            t: summary.t_reached,
+            dir: dir.display().to_string(),
+            summary: Box::new(summary),
+        }),
         None => Ok(summary),
     }
 }

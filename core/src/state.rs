@@ -24,13 +24,8 @@ pub enum TolClass {
 
 impl TolClass {
     /// All classes, in a fixed order.
-    pub const ALL: [TolClass; 5] = [
-        TolClass::Length,
-        TolClass::Angle,
-        TolClass::Velocity,
-        TolClass::AngularVelocity,
-        TolClass::Spin,
-    ];
+    pub const ALL: [TolClass; 5] =
+        [TolClass::Length, TolClass::Angle, TolClass::Velocity, TolClass::AngularVelocity, TolClass::Spin];
     /// SI unit of the class.
     pub fn unit(self) -> &'static str {
         match self {

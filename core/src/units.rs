@@ -33,21 +33,11 @@ const D: i32 = 18;
 impl Dimension {
     /// Build from integer exponents of kg, m, s, rad.
     pub const fn new(mass: i32, length: i32, time: i32, angle: i32) -> Self {
-        Dimension {
-            mass: mass * D,
-            length: length * D,
-            time: time * D,
-            angle: angle * D,
-        }
+        Dimension { mass: mass * D, length: length * D, time: time * D, angle: angle * D }
     }
     /// Build from exponents given in eighteenths (for fractional powers).
     pub const fn eighteenths(mass: i32, length: i32, time: i32, angle: i32) -> Self {
-        Dimension {
-            mass,
-            length,
-            time,
-            angle,
-        }
+        Dimension { mass, length, time, angle }
     }
     const NONE: Dimension = Dimension::new(0, 0, 0, 0);
 
@@ -65,9 +55,7 @@ impl Dimension {
         Dimension::eighteenths(f(self.mass), f(self.length), f(self.time), f(self.angle))
     }
     fn pow_exact(self, p18: i32) -> bool {
-        [self.mass, self.length, self.time, self.angle]
-            .iter()
-            .all(|e| (e * p18) % D == 0)
+        [self.mass, self.length, self.time, self.angle].iter().all(|e| (e * p18) % D == 0)
     }
 }
 
@@ -75,12 +63,7 @@ impl fmt::Display for Dimension {
     /// Prints the dimension in SI base units, e.g. `kg m^-1 s^-2`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let mut parts = Vec::new();
-        for (sym, e) in [
-            ("kg", self.mass),
-            ("m", self.length),
-            ("s", self.time),
-            ("rad", self.angle),
-        ] {
+        for (sym, e) in [("kg", self.mass), ("m", self.length), ("s", self.time), ("rad", self.angle)] {
             if e == 0 {
                 continue;
             }
@@ -93,11 +76,7 @@ impl fmt::Display for Dimension {
                 parts.push(format!("{sym}^({}/{})", e / g, D / g));
             }
         }
-        if parts.is_empty() {
-            write!(f, "1")
-        } else {
-            write!(f, "{}", parts.join(" "))
-        }
+        if parts.is_empty() { write!(f, "1") } else { write!(f, "{}", parts.join(" ")) }
     }
 }
 
@@ -184,8 +163,13 @@ fn parse_power(s: &str) -> Result<i32, UnitError> {
     } else {
         inner.parse::<f64>().map_err(|_| bad())?
     };
+    if !value.is_finite() || value.abs() > 12.0 {
+        return Err(UnitError(format!(
+            "the power `{s}` is out of range: powers of units lie between -12 and 12"
+        )));
+    }
     let p18 = (value * D as f64).round();
-    if (p18 - value * D as f64).abs() > 1e-9 || !p18.is_finite() {
+    if (p18 - value * D as f64).abs() > 1e-9 {
         return Err(bad());
     }
     Ok(p18 as i32)
@@ -194,13 +178,25 @@ fn parse_power(s: &str) -> Result<i32, UnitError> {
 /// Parse a unit expression into (factor to SI, dimension).
 pub fn parse_unit(expr: &str) -> Result<(f64, Dimension), UnitError> {
     let expr = expr.trim();
-    let (num, den) = match expr.split_once('/') {
-        Some((n, d)) => (n, Some(d)),
+    // Split at the first `/` outside parentheses (a power may be written `^(10/9)`).
+    let mut depth = 0i32;
+    let slashes: Vec<usize> = expr
+        .char_indices()
+        .filter_map(|(i, c)| {
+            match c {
+                '(' => depth += 1,
+                ')' => depth -= 1,
+                '/' if depth == 0 => return Some(i),
+                _ => {}
+            }
+            None
+        })
+        .collect();
+    let (num, den) = match slashes.first() {
+        Some(&i) => (&expr[..i], Some(&expr[i + 1..])),
         None => (expr, None),
     };
-    if let Some(d) = den
-        && d.contains('/')
-    {
+    if slashes.len() > 1 {
         return Err(UnitError(format!(
             "unit `{expr}` has more than one `/`: write every denominator factor after a single `/`, e.g. \"N s/m\" or \"kg/m^3\""
         )));
@@ -222,7 +218,9 @@ pub fn parse_unit(expr: &str) -> Result<(f64, Dimension), UnitError> {
                 ))
             })?;
             if !d.pow_exact(p18) {
-                return Err(UnitError(format!("the power of `{token}` gives a dimension raceway cannot represent")));
+                return Err(UnitError(format!(
+                    "the power of `{token}` gives a dimension raceway cannot represent"
+                )));
             }
             let p18 = p18 * sign;
             factor *= f.powf(p18 as f64 / D as f64);
@@ -245,7 +243,11 @@ fn split_number(s: &str) -> Result<(f64, &str), UnitError> {
                 .get(end + 1)
                 .map(|&n| (n as char).is_ascii_digit() || n == b'-' || n == b'+')
                 .unwrap_or(false);
-        if c.is_ascii_digit() || c == '.' || is_exp || ((c == '-' || c == '+') && (end == 0 || matches!(bytes[end - 1], b'e' | b'E'))) {
+        if c.is_ascii_digit()
+            || c == '.'
+            || is_exp
+            || ((c == '-' || c == '+') && (end == 0 || matches!(bytes[end - 1], b'e' | b'E')))
+        {
             end += 1;
         } else {
             break;
@@ -266,7 +268,8 @@ pub fn parse_quantity(s: &str) -> Result<(f64, Dimension), UnitError> {
     if unit.is_empty() {
         return Ok((value, Dimension::NONE));
     }
-    let (f, d) = parse_unit(unit)?;
+    let (f, d) = parse_unit(unit)
+        .map_err(|e| UnitError(e.0.replace(&format!("in `{unit}`"), &format!("in \"{}\"", s.trim()))))?;
     Ok((value * f, d))
 }
 
@@ -292,10 +295,7 @@ pub struct Quantity<K: Kind> {
 impl<K: Kind> Quantity<K> {
     /// A quantity from its SI value.
     pub const fn si(value: f64) -> Self {
-        Quantity {
-            si: value,
-            _kind: PhantomData,
-        }
+        Quantity { si: value, _kind: PhantomData }
     }
     /// The SI value.
     pub const fn value(self) -> f64 {
@@ -305,11 +305,8 @@ impl<K: Kind> Quantity<K> {
     pub fn parse(s: &str) -> Result<Self, UnitError> {
         let (v, d) = parse_quantity(s)?;
         if d != K::DIM {
-            let found = if d == Dimension::NONE {
-                "no unit".to_string()
-            } else {
-                format!("a quantity in {d}")
-            };
+            let found =
+                if d == Dimension::NONE { "no unit".to_string() } else { format!("a quantity in {d}") };
             return Err(UnitError(format!(
                 "expected {} (e.g. \"{}\"), found {found} in \"{s}\"",
                 K::NAME,
@@ -492,6 +489,12 @@ mod tests {
         assert!(e.contains("angular speed"), "{e}");
         let e = Length::parse("5 furlong").unwrap_err().0;
         assert!(e.contains("unknown unit `furlong`"), "{e}");
+        let e = Length::parse("5 pound").unwrap_err().0;
+        assert!(e.contains("unknown unit `pound` in \"5 pound\""), "{e}");
+        let e = Mass::parse("1 kg^1e300").unwrap_err().0;
+        assert!(e.contains("out of range"), "{e}");
+        let e = Mass::parse("1 kg^(1/0)").unwrap_err().0;
+        assert!(e.contains("out of range"), "{e}");
         let e = Length::parse("mm").unwrap_err().0;
         assert!(e.contains("cannot read a number"), "{e}");
     }

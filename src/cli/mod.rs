@@ -17,7 +17,13 @@ use std::process::ExitCode;
 ///
 /// Start with:   raceway run scenes/quickstart-jeffcott.toml --out out/quickstart
 #[derive(Parser, Debug)]
-#[command(name = "raceway", version, about, long_about, after_help = "Run `raceway <COMMAND> --help` for the options of each command.")]
+#[command(
+    name = "raceway",
+    version,
+    about,
+    long_about,
+    after_help = "Run `raceway <COMMAND> --help` for the options of each command."
+)]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -60,7 +66,13 @@ pub fn load_scene(path: &std::path::Path, set: &[String]) -> Result<LoadedScene>
     LoadedScene::from_file(path, &overrides).map_err(|e| anyhow::anyhow!("{e}"))
 }
 
-fn run(scene: PathBuf, out: PathBuf, duration: Option<String>, set: Vec<String>, quiet: bool) -> Result<ExitCode> {
+fn run(
+    scene: PathBuf,
+    out: PathBuf,
+    duration: Option<String>,
+    set: Vec<String>,
+    quiet: bool,
+) -> Result<ExitCode> {
     let loaded = load_scene(&scene, &set)?;
     let duration = match duration {
         Some(d) => {
@@ -73,11 +85,16 @@ fn run(scene: PathBuf, out: PathBuf, duration: Option<String>, set: Vec<String>,
         None => None,
     };
     let show = !quiet && std::io::stderr().is_terminal();
-    let bar = ProgressBar::with_draw_target(Some(10_000), if show { ProgressDrawTarget::stderr() } else { ProgressDrawTarget::hidden() });
+    let bar = ProgressBar::with_draw_target(
+        Some(10_000),
+        if show { ProgressDrawTarget::stderr() } else { ProgressDrawTarget::hidden() },
+    );
     bar.set_style(
-        ProgressStyle::with_template("{spinner} [{bar:40}] {percent:>3}%  {msg}  wall {elapsed_precise}  ETA {eta}")
-            .expect("valid template")
-            .progress_chars("=> "),
+        ProgressStyle::with_template(
+            "{spinner} [{bar:40}] {percent:>3}%  {msg}  wall {elapsed_precise}  ETA {eta}",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
     );
     let mut cb = |p: Progress| {
         bar.set_position((p.t / p.t_end * 10_000.0) as u64);
@@ -104,6 +121,7 @@ fn run(scene: PathBuf, out: PathBuf, duration: Option<String>, set: Vec<String>,
             eprintln!("error: the run failed: {e}");
             Ok(ExitCode::from(2))
         }
+        Err(sim::RunError::Scene(e)) => bail!("{e}"),
         Err(e) => Err(e).with_context(|| format!("cannot run {}", scene.display())),
     }
 }

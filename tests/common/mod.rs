@@ -19,7 +19,11 @@ pub fn load_with(text: &str, sets: &[&str]) -> LoadedScene {
 
 /// Integrate a loaded scene to its duration; call `f(t, y, model)` at every sample time
 /// `k·dt` (dense output). Returns the model and the final state.
-pub fn integrate(scene: &LoadedScene, dt: f64, mut f: impl FnMut(f64, &[f64], &mut Model)) -> (Model, Vec<f64>, raceway_core::solver::Stats) {
+pub fn integrate(
+    scene: &LoadedScene,
+    dt: f64,
+    mut f: impl FnMut(f64, &[f64], &mut Model),
+) -> (Model, Vec<f64>, raceway_core::solver::Stats) {
     let mut model = scene.build().unwrap_or_else(|e| panic!("{e}"));
     let y0 = model.initial_state();
     let t_end = scene.scene.simulation.duration.value();

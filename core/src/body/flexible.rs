@@ -78,12 +78,9 @@ impl FlexibleBody {
         if nodes.is_empty() {
             return Err("a flexible body needs at least one node".into());
         }
-        for (what, m) in [
-            ("mass", &mass),
-            ("damping", &damping),
-            ("stiffness", &stiffness),
-            ("gyroscopic", &gyroscopic),
-        ] {
+        for (what, m) in
+            [("mass", &mass), ("damping", &damping), ("stiffness", &stiffness), ("gyroscopic", &gyroscopic)]
+        {
             if m.nrows() != n || m.ncols() != n {
                 return Err(format!(
                     "{what} matrix is {}×{} but {} nodes need {n}×{n} (5 DOF per node)",

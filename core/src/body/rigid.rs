@@ -45,11 +45,15 @@ impl RigidBody {
             return Err("inertia tensor must be symmetric".into());
         }
         let chol = inertia.cholesky().ok_or_else(|| {
-            "inertia tensor must be positive definite (all principal moments > 0)".to_string()
+            "inertia tensor (principal moments with any products_of_inertia) must be positive definite"
+                .to_string()
         })?;
         let eig = inertia.symmetric_eigenvalues();
         let (a, b, c) = (eig[0], eig[1], eig[2]);
-        if a > b + c + 1e-12 * (a + b + c) || b > a + c + 1e-12 * (a + b + c) || c > a + b + 1e-12 * (a + b + c) {
+        if a > b + c + 1e-12 * (a + b + c)
+            || b > a + c + 1e-12 * (a + b + c)
+            || c > a + b + 1e-12 * (a + b + c)
+        {
             return Err(format!(
                 "principal moments {a:.4e}, {b:.4e}, {c:.4e} kg m^2 violate the triangle inequality: no real body has them"
             ));

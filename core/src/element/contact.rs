@@ -14,7 +14,7 @@
 use super::{ForceElement, SignalSpec, unbound};
 use crate::math::{Quat, Vec3};
 use crate::model::{BodyRef, BuildError, Context, Loads, Resolver};
-use crate::units::{Damping, Length, Velocity, parse_quantity, Dimension};
+use crate::units::{Damping, Dimension, Length, Velocity, parse_quantity};
 use parry3d_f64::math::Pose;
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, HalfSpace, SharedShape};
 use serde::{Deserialize, Serialize};
@@ -60,10 +60,19 @@ impl ContactShape {
             if l.value() > 0.0 { Ok(l.value()) } else { Err(format!("{what} must be positive")) }
         };
         Ok(match self {
-            ContactShape::Ball { radius } => (SharedShape::new(Ball::new(pos(radius, "radius")?)), Quat::identity()),
+            ContactShape::Ball { radius } => {
+                (SharedShape::new(Ball::new(pos(radius, "radius")?)), Quat::identity())
+            }
             ContactShape::Cuboid { half_extents } => {
-                let h = [pos(&half_extents[0], "half_extents")?, pos(&half_extents[1], "half_extents")?, pos(&half_extents[2], "half_extents")?];
-                (SharedShape::new(Cuboid::new(parry3d_f64::math::Vector::new(h[0], h[1], h[2]))), Quat::identity())
+                let h = [
+                    pos(&half_extents[0], "half_extents")?,
+                    pos(&half_extents[1], "half_extents")?,
+                    pos(&half_extents[2], "half_extents")?,
+                ];
+                (
+                    SharedShape::new(Cuboid::new(parry3d_f64::math::Vector::new(h[0], h[1], h[2]))),
+                    Quat::identity(),
+                )
             }
             ContactShape::Capsule { half_length, radius } => (
                 SharedShape::new(Capsule::new_x(pos(half_length, "half_length")?, pos(radius, "radius")?)),
@@ -76,11 +85,14 @@ impl ContactShape {
             ),
             ContactShape::HalfSpace { normal } => {
                 let n = Vec3::new(normal[0], normal[1], normal[2]);
-                if !(n.norm() > 0.0) {
-                    return Err("half-space normal must be a non-zero vector".into());
+                if !n.iter().all(|v| v.is_finite()) || n.norm() <= 0.0 {
+                    return Err("half-space normal must be a finite, non-zero vector".into());
                 }
                 let n = n.normalize();
-                (SharedShape::new(HalfSpace::new(parry3d_f64::math::Vector::new(n.x, n.y, n.z))), Quat::identity())
+                (
+                    SharedShape::new(HalfSpace::new(parry3d_f64::math::Vector::new(n.x, n.y, n.z))),
+                    Quat::identity(),
+                )
             }
         })
     }
@@ -183,7 +195,10 @@ impl ForceElement for PenaltyContact {
         if dim != want || (self.exponent * 18.0 - e18 as f64).abs() > 1e-9 {
             return Err(BuildError::at(
                 "stiffness",
-                format!("with exponent {} the stiffness must be in N/m^{} (e.g. \"1e9 N/m^{}\"), found \"{}\"", self.exponent, self.exponent, self.exponent, self.stiffness),
+                format!(
+                    "with exponent {} the stiffness must be in N/m^{} (e.g. \"1e9 N/m^{}\"), found \"{}\"",
+                    self.exponent, self.exponent, self.exponent, self.stiffness
+                ),
             ));
         }
         if k <= 0.0 {
@@ -191,7 +206,17 @@ impl ForceElement for PenaltyContact {
         }
         let (shape_a, rot_a) = self.shape_a.to_parry().map_err(|m| BuildError::at("shape_a", m))?;
         let (shape_b, rot_b) = self.shape_b.to_parry().map_err(|m| BuildError::at("shape_b", m))?;
-        self.bound = Some(Bound { a, b, shape_a, shape_b, rot_a, rot_b, off_a: offset(&self.offset_a), off_b: offset(&self.offset_b), k });
+        self.bound = Some(Bound {
+            a,
+            b,
+            shape_a,
+            shape_b,
+            rot_a,
+            rot_b,
+            off_a: offset(&self.offset_a),
+            off_b: offset(&self.offset_b),
+            k,
+        });
         Ok(())
     }
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
@@ -203,7 +228,9 @@ impl ForceElement for PenaltyContact {
         let posa = pose(pa, ka.orientation * bd.rot_a);
         let posb = pose(pb, kb.orientation * bd.rot_b);
         self.last = [0.0; 3];
-        let Ok(Some(c)) = parry3d_f64::query::contact(&posa, bd.shape_a.as_ref(), &posb, bd.shape_b.as_ref(), 0.0) else {
+        let Ok(Some(c)) =
+            parry3d_f64::query::contact(&posa, bd.shape_a.as_ref(), &posb, bd.shape_b.as_ref(), 0.0)
+        else {
             return;
         };
         let depth = -c.dist;
@@ -240,7 +267,11 @@ impl ForceElement for PenaltyContact {
         }
     }
     fn signals(&self) -> Vec<SignalSpec> {
-        vec![SignalSpec::new("penetration", "m"), SignalSpec::new("normal_force", "N"), SignalSpec::new("friction_force", "N")]
+        vec![
+            SignalSpec::new("penetration", "m"),
+            SignalSpec::new("normal_force", "N"),
+            SignalSpec::new("friction_force", "N"),
+        ]
     }
     fn write_signals(&self, out: &mut [f64]) {
         out[..3].copy_from_slice(&self.last);

@@ -33,10 +33,7 @@ pub struct SignalSpec {
 impl SignalSpec {
     /// A signal spec.
     pub fn new(name: impl Into<String>, unit: impl Into<String>) -> Self {
-        SignalSpec {
-            name: name.into(),
-            unit: unit.into(),
-        }
+        SignalSpec { name: name.into(), unit: unit.into() }
     }
 }
 

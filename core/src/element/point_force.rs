@@ -44,11 +44,15 @@ impl ForceElement for PointForce {
         loads.add(self.target.expect("bound"), f, m);
     }
     fn signals(&self) -> Vec<SignalSpec> {
-        vec![SignalSpec::new("force.x", "N"), SignalSpec::new("force.y", "N"), SignalSpec::new("force.z", "N")]
+        vec![
+            SignalSpec::new("force.x", "N"),
+            SignalSpec::new("force.y", "N"),
+            SignalSpec::new("force.z", "N"),
+        ]
     }
     fn write_signals(&self, out: &mut [f64]) {
-        for k in 0..3 {
-            out[k] = self.force[k].value();
+        for (o, f) in out.iter_mut().zip(&self.force) {
+            *o = f.value();
         }
     }
 }

@@ -156,7 +156,10 @@ impl ForceElement for SpringDamper {
         let a = r.body("a", &self.a)?;
         let b = r.body("b", &self.b)?;
         if a == b {
-            return Err(BuildError::at("b", format!("both ends of the spring are `{}`: connect two different bodies", self.b)));
+            return Err(BuildError::at(
+                "b",
+                format!("both ends of the spring are `{}`: connect two different bodies", self.b),
+            ));
         }
         let (k, kr) = self.stiffness.values();
         let (c, cr) = self.damping.values();

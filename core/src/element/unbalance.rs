@@ -79,7 +79,10 @@ impl ForceElement for Unbalance {
             (None, None) => {
                 return Err(BuildError::at(
                     "speed",
-                    format!("`{}` does not spin at a prescribed speed: give the unbalance a `speed`", self.body),
+                    format!(
+                        "`{}` does not spin at a prescribed speed: give the unbalance a `speed`",
+                        self.body
+                    ),
                 ));
             }
         };

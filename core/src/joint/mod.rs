@@ -10,7 +10,7 @@
 
 pub mod speed;
 
-pub use speed::{Spin, SpeedProfile};
+pub use speed::{SpeedProfile, Spin};
 
 use crate::math::{Vec3, tilt_rotation};
 use crate::model::Kinematics;

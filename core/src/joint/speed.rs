@@ -49,17 +49,8 @@ impl SpeedProfile {
     /// Evaluate at time t (s), with φ(0) = 0.
     pub fn at(&self, t: f64) -> Spin {
         match *self {
-            SpeedProfile::Constant(w) => Spin {
-                angle: w.value() * t,
-                speed: w.value(),
-                acceleration: 0.0,
-            },
-            SpeedProfile::Ramp {
-                from,
-                to,
-                duration,
-                start,
-            } => {
+            SpeedProfile::Constant(w) => Spin { angle: w.value() * t, speed: w.value(), acceleration: 0.0 },
+            SpeedProfile::Ramp { from, to, duration, start } => {
                 let (w0, w1, t0, dt) = (from.value(), to.value(), start.value(), duration.value());
                 let a = (w1 - w0) / dt;
                 if t <= t0 {
@@ -110,7 +101,10 @@ impl<'de> Deserialize<'de> for SpeedProfile {
                         "duration" => duration = Some(map.next_value::<Time>()?),
                         "start" => start = Some(map.next_value::<Time>()?),
                         other => {
-                            return Err(de::Error::unknown_field(other, &["from", "to", "duration", "start"]));
+                            return Err(de::Error::unknown_field(
+                                other,
+                                &["from", "to", "duration", "start"],
+                            ));
                         }
                     }
                 }

@@ -23,10 +23,7 @@ pub struct BuildError {
 impl BuildError {
     /// An error about `key` of the table being built (empty key: the table itself).
     pub fn at(key: &str, message: impl Into<String>) -> Self {
-        BuildError {
-            path: key.to_string(),
-            message: message.into(),
-        }
+        BuildError { path: key.to_string(), message: message.into() }
     }
     fn within(mut self, origin: &str) -> Self {
         self.path = if self.path.is_empty() {
@@ -63,7 +60,8 @@ impl Resolver<'_> {
         self.structure.find(name).ok_or_else(|| {
             let names = self.structure.body_names();
             let shown: Vec<_> = names.iter().take(12).map(|n| format!("`{n}`")).collect();
-            let more = if names.len() > 12 { format!(" and {} more", names.len() - 12) } else { String::new() };
+            let more =
+                if names.len() > 12 { format!(" and {} more", names.len() - 12) } else { String::new() };
             BuildError::at(key, format!("no body named `{name}`: valid names are {}{more}", shown.join(", ")))
         })
     }
@@ -85,6 +83,7 @@ pub struct ModelBuilder {
     elements: Vec<(Box<dyn ForceElement>, String)>,
     origin: String,
     names: Vec<(String, String)>,
+    flex_origins: Vec<String>,
 }
 
 impl ModelBuilder {
@@ -100,10 +99,18 @@ impl ModelBuilder {
 
     fn claim_name(&mut self, name: &str, key: &str) -> Result<(), BuildError> {
         if name.is_empty() || name == "ground" || name.contains(char::is_whitespace) || name.contains('.') {
-            return Err(BuildError::at(key, format!("`{name}` is not a valid name: use a non-empty word without spaces or dots, other than `ground`")));
+            return Err(BuildError::at(
+                key,
+                format!(
+                    "`{name}` is not a valid name: use a non-empty word without spaces or dots, other than `ground`"
+                ),
+            ));
         }
         if let Some((_, first)) = self.names.iter().find(|(n, _)| n == name) {
-            return Err(BuildError::at(key, format!("name `{name}` is already used by `{first}`: names must be unique")));
+            return Err(BuildError::at(
+                key,
+                format!("name `{name}` is already used by `{first}`: names must be unique"),
+            ));
         }
         self.names.push((name.to_string(), self.origin.clone()));
         Ok(())
@@ -124,6 +131,7 @@ impl ModelBuilder {
     /// Add a flexible body.
     pub fn add_flexible(&mut self, body: FlexibleBody) -> Result<usize, BuildError> {
         self.claim_name(&body.name, "name")?;
+        self.flex_origins.push(self.origin.clone());
         self.structure.flex.push(body);
         Ok(self.structure.flex.len() - 1)
     }
@@ -146,7 +154,10 @@ impl ModelBuilder {
         speed: Option<SpeedRef>,
     ) -> Result<BodyRef, BuildError> {
         let BodyRef::Node { flex, node } = host else {
-            return Err(BuildError::at("host", "an attached body must sit on a flexible-body node, written `body.node`"));
+            return Err(BuildError::at(
+                "host",
+                "an attached body must sit on a flexible-body node, written `body.node`",
+            ));
         };
         if !(mass >= 0.0 && polar_inertia >= 0.0 && diametral_inertia >= 0.0) {
             return Err(BuildError::at("", "mass and inertias of an attached body must not be negative"));
@@ -156,7 +167,10 @@ impl ModelBuilder {
             None => {
                 return Err(BuildError::at(
                     "speed",
-                    format!("attached body `{name}` needs a `speed`, or its host body `{}` a `speed`", self.structure.flex[flex].name),
+                    format!(
+                        "attached body `{name}` needs a `speed`, or its host body `{}` a `speed`",
+                        self.structure.flex[flex].name
+                    ),
                 ));
             }
         };
@@ -179,7 +193,11 @@ impl ModelBuilder {
     }
 
     /// Build a component, attributing errors to `origin`.
-    pub fn add_component(&mut self, component: &dyn super::Component, origin: &str) -> Result<(), BuildError> {
+    pub fn add_component(
+        &mut self,
+        component: &dyn super::Component,
+        origin: &str,
+    ) -> Result<(), BuildError> {
         self.set_origin(origin);
         component.build(self).map_err(|e| e.within(origin))
     }
@@ -192,16 +210,13 @@ impl ModelBuilder {
             let f = &mut s.flex[a.flex];
             f.add_attached_inertia(a.node, a.mass, a.diametral_inertia);
             if a.polar_inertia > 0.0 {
-                f.spinning.push(SpinningInertia {
-                    node: a.node,
-                    polar: a.polar_inertia,
-                    speed: a.speed,
-                });
+                f.spinning.push(SpinningInertia { node: a.node, polar: a.polar_inertia, speed: a.speed });
             }
         }
-        for f in &mut s.flex {
+        for (f, origin) in s.flex.iter_mut().zip(&self.flex_origins) {
             let name = f.name.clone();
-            f.factor().map_err(|m| BuildError::at("", format!("flexible body `{name}`: {m}")))?;
+            f.factor()
+                .map_err(|m| BuildError::at("mass", format!("flexible body `{name}`: {m}")).within(origin))?;
         }
         s.build_layout();
         let mut elements = Vec::with_capacity(self.elements.len());
@@ -215,7 +230,11 @@ impl ModelBuilder {
                 _ => format!("{}#{i}", e.typetag_name()),
             };
             if let Some((_, first)) = seen.iter().find(|(n, _)| *n == name) {
-                return Err(BuildError::at("name", format!("element name `{name}` is already used by `{first}`")).within(&origin));
+                return Err(BuildError::at(
+                    "name",
+                    format!("element name `{name}` is already used by `{first}`"),
+                )
+                .within(&origin));
             }
             seen.push((name.clone(), origin.clone()));
             element_names.push(name);
@@ -230,13 +249,6 @@ impl ModelBuilder {
             loads: Loads::for_structure(&s),
             flex_rhs: s.flex.iter().map(|f| DVector::zeros(f.dofs())).collect(),
         };
-        Ok(Model {
-            structure: s,
-            elements,
-            element_names,
-            element_signals,
-            ws,
-            evaluations: 0,
-        })
+        Ok(Model { structure: s, elements, element_names, element_signals, ws, evaluations: 0 })
     }
 }

@@ -10,8 +10,8 @@ pub use builder::{BuildError, ModelBuilder, Resolver};
 pub use component::Component;
 pub use context::{Context, Loads};
 
-use crate::body::{FlexibleBody, NODE_DOFS, RIGID_STATE_LEN, RigidBody};
 use crate::body::flexible::NODE_DOF_NAMES;
+use crate::body::{FlexibleBody, NODE_DOFS, RIGID_STATE_LEN, RigidBody};
 use crate::element::{ForceElement, SignalSpec};
 use crate::joint::{AttachedBody, SpeedProfile, Spin};
 use crate::math::{DVector, Quat, Vec3, quat_from_slice, quat_to_array, tilt_rotation};
@@ -469,7 +469,14 @@ impl Model {
 
     /// Evaluate channels at (t, y). Element signals come from an evaluation at (t, y), so
     /// this costs one right-hand side when any is requested (not counted in the statistics).
-    pub fn read_channels(&mut self, t: f64, y: &[f64], channels: &[Channel], out: &mut [f64], sig_buf: &mut Vec<f64>) {
+    pub fn read_channels(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        channels: &[Channel],
+        out: &mut [f64],
+        sig_buf: &mut Vec<f64>,
+    ) {
         let needs_elements = channels.iter().any(|c| matches!(c.source, ChannelSource::Element(..)));
         if needs_elements {
             self.prepare(t, y);

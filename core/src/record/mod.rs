@@ -16,19 +16,28 @@ use std::time::{Duration, Instant};
 /// every state channel.
 pub fn select_channels(all: &[Channel], requested: &[String]) -> Result<Vec<Channel>, String> {
     if requested.is_empty() {
-        return Ok(all.iter().filter(|c| matches!(c.source, crate::model::ChannelSource::State(_))).cloned().collect());
+        return Ok(all
+            .iter()
+            .filter(|c| matches!(c.source, crate::model::ChannelSource::State(_)))
+            .cloned()
+            .collect());
     }
     let mut out: Vec<Channel> = Vec::new();
     for r in requested {
         let prefix = format!("{r}.");
-        let matched: Vec<&Channel> = all.iter().filter(|c| c.name == *r || c.name.starts_with(&prefix)).collect();
+        let matched: Vec<&Channel> =
+            all.iter().filter(|c| c.name == *r || c.name.starts_with(&prefix)).collect();
         if matched.is_empty() {
             let stem = r.split('.').next().unwrap_or("");
-            let mut near: Vec<&str> = all.iter().map(|c| c.name.as_str()).filter(|n| n.starts_with(stem)).take(10).collect();
+            let mut near: Vec<&str> =
+                all.iter().map(|c| c.name.as_str()).filter(|n| n.starts_with(stem)).take(10).collect();
             if near.is_empty() {
                 near = all.iter().map(|c| c.name.as_str()).take(10).collect();
             }
-            return Err(format!("no channel `{r}`; channels include {}", near.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")));
+            return Err(format!(
+                "no channel `{r}`; channels include {}",
+                near.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+            ));
         }
         for c in matched {
             if !out.iter().any(|o| o.name == c.name) {
@@ -71,7 +80,13 @@ pub struct Recorder {
 
 impl Recorder {
     /// Create `channels.npy` and `index.json` in `dir`.
-    pub fn create(dir: &Path, channels: Vec<Channel>, rate: f64, start: f64, state_len: usize) -> io::Result<Self> {
+    pub fn create(
+        dir: &Path,
+        channels: Vec<Channel>,
+        rate: f64,
+        start: f64,
+        state_len: usize,
+    ) -> io::Result<Self> {
         std::fs::create_dir_all(dir)?;
         let writer = NpyWriter::create(&dir.join("channels.npy"), channels.len() + 1)?;
         let r = Recorder {
@@ -93,8 +108,17 @@ impl Recorder {
     fn write_index(&self) -> io::Result<()> {
         let mut columns = vec![IndexColumn { name: "time", unit: "s" }];
         columns.extend(self.channels.iter().map(|c| IndexColumn { name: &c.name, unit: &c.unit }));
-        let idx = Index { file: "channels.npy", layout: "rows are samples; column 0 is time", rate_hz: self.rate, rows: self.writer.rows(), columns };
-        std::fs::write(self.dir.join("index.json"), serde_json::to_string_pretty(&idx).map_err(io::Error::other)? + "\n")
+        let idx = Index {
+            file: "channels.npy",
+            layout: "rows are samples; column 0 is time",
+            rate_hz: self.rate,
+            rows: self.writer.rows(),
+            columns,
+        };
+        std::fs::write(
+            self.dir.join("index.json"),
+            serde_json::to_string_pretty(&idx).map_err(io::Error::other)? + "\n",
+        )
     }
 
     /// Time of the next sample.
@@ -104,7 +128,13 @@ impl Recorder {
 
     /// Record every sample time not yet recorded up to t, using the interpolant `dense` of the
     /// step [t_prev, t].
-    pub fn sample(&mut self, model: &mut Model, t_prev: f64, t: f64, dense: &dyn Fn(f64, &mut [f64])) -> io::Result<()> {
+    pub fn sample(
+        &mut self,
+        model: &mut Model,
+        t_prev: f64,
+        t: f64,
+        dense: &dyn Fn(f64, &mut [f64]),
+    ) -> io::Result<()> {
         loop {
             let ts = self.next_time();
             // accept samples within rounding of the step end

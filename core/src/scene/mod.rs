@@ -139,7 +139,11 @@ impl Limits {
 
 impl Default for Limits {
     fn default() -> Self {
-        Limits { length: Self::d_length(), velocity: Self::d_velocity(), angular_velocity: Self::d_angular_velocity() }
+        Limits {
+            length: Self::d_length(),
+            velocity: Self::d_velocity(),
+            angular_velocity: Self::d_angular_velocity(),
+        }
     }
 }
 
@@ -275,7 +279,8 @@ fn serde_path(path: &serde_path_to_error::Path) -> String {
     for seg in path.iter() {
         match seg {
             serde_path_to_error::Segment::Seq { index } => s.push_str(&format!("[{index}]")),
-            serde_path_to_error::Segment::Map { key } | serde_path_to_error::Segment::Enum { variant: key } => {
+            serde_path_to_error::Segment::Map { key }
+            | serde_path_to_error::Segment::Enum { variant: key } => {
                 if !s.is_empty() {
                     s.push('.');
                 }
@@ -306,10 +311,40 @@ fn type_first(v: &mut toml::Value) {
     }
 }
 
-/// Clean up serde's wording for users.
-fn friendly(msg: &str) -> String {
+/// The registered `type` names of a plugin trait (as typetag lists them for an unknown tag).
+fn known_types<B: serde::de::DeserializeOwned>() -> String {
+    let mut t = toml::Table::new();
+    t.insert("type".into(), toml::Value::String("\u{1}".into()));
+    match B::deserialize(toml::Value::Table(t)) {
+        Err(e) => e.message().split("expected ").nth(1).unwrap_or("").trim().to_string(),
+        Ok(_) => String::new(),
+    }
+}
+
+/// Turn serde's wording into a message for users; `key` says where it arose.
+fn friendly(msg: &str, key: &str) -> String {
     // toml's value deserializer appends "in `key`" lines; the key path is reported separately.
     let mut m = msg.split("\n\nin `").next().unwrap_or(msg).trim().to_string();
+    let list = if key.starts_with("component") {
+        Some(("component", known_types::<Box<dyn Component>>()))
+    } else if key.starts_with("element") {
+        Some(("element", known_types::<Box<dyn ForceElement>>()))
+    } else {
+        None
+    };
+    if (key == "component" || key == "element") && m.contains("expected a sequence") {
+        return format!(
+            "write [[{key}]] with double brackets: a scene lists each {key} as an entry of an array of tables"
+        );
+    }
+    if let Some((what, types)) = &list {
+        if m == "missing field `type`" {
+            return format!("missing key `type`: say which kind of {what} this is, {types}");
+        }
+        if m.contains("expected dyn ") {
+            return format!("`type` must be a string naming the kind of {what}, {types}");
+        }
+    }
     if let Some(rest) = m.strip_prefix("unknown variant") {
         m = format!("unknown type{rest}");
     }
@@ -319,7 +354,14 @@ fn friendly(msg: &str) -> String {
     if m.starts_with("unknown field") {
         m = m.replacen("unknown field", "unknown key", 1);
     }
-    m.replace("invalid type: integer", "invalid type: a number").replace("invalid type: floating point", "invalid type: a number")
+    m.replace("invalid type: integer", "invalid type: a number")
+        .replace("invalid type: floating point", "invalid type: a number")
+        .replace("expected f64", "expected a number")
+        .replace("expected a sequence", "expected an array [...]")
+        .replace("expected u64", "expected a whole number")
+        .replace("expected usize", "expected a whole number")
+        .replace("invalid type: map", "invalid type: a table")
+        .replace("invalid type: sequence", "invalid type: an array")
 }
 
 impl LoadedScene {
@@ -338,7 +380,12 @@ impl LoadedScene {
     }
 
     /// Read and check scene text; `file` names it in messages.
-    pub fn from_str(text: &str, file: &str, dir: PathBuf, overrides: &[Override]) -> Result<Self, SceneError> {
+    pub fn from_str(
+        text: &str,
+        file: &str,
+        dir: PathBuf,
+        overrides: &[Override],
+    ) -> Result<Self, SceneError> {
         let err = |line, key: &str, from_override, message: String| SceneError {
             file: file.to_string(),
             line,
@@ -361,14 +408,21 @@ impl LoadedScene {
         let mut loaded = LoadedScene {
             file: file.to_string(),
             dir,
-            scene: SceneFile { name: None, description: None, simulation: SimulationOptions::placeholder(), output: OutputOptions::default(), components: vec![], elements: vec![] },
+            scene: SceneFile {
+                name: None,
+                description: None,
+                simulation: SimulationOptions::placeholder(),
+                output: OutputOptions::default(),
+                components: vec![],
+                elements: vec![],
+            },
             table,
             source,
             overridden,
         };
         loaded.scene = serde_path_to_error::deserialize(value).map_err(|e| {
             let key = serde_path(e.path());
-            loaded.error(&key, friendly(e.inner().message()))
+            loaded.error(&key, friendly(e.inner().message(), &key))
         })?;
         loaded.validate()?;
         Ok(loaded)
@@ -376,7 +430,10 @@ impl LoadedScene {
 
     /// An error located at `key`.
     pub fn error(&self, key: &str, message: impl Into<String>) -> SceneError {
-        let from_override = self.overridden.iter().any(|o| key == o || key.starts_with(&format!("{o}.")) || key.starts_with(&format!("{o}[")));
+        let from_override = self
+            .overridden
+            .iter()
+            .any(|o| key == o || key.starts_with(&format!("{o}.")) || key.starts_with(&format!("{o}[")));
         SceneError {
             file: self.file.clone(),
             line: if from_override { None } else { self.source.line(key) },
@@ -392,11 +449,15 @@ impl LoadedScene {
             return Err(self.error("simulation.duration", "must be positive"));
         }
         if !(s.rtol > 0.0 && s.rtol < 0.1) {
-            return Err(self.error("simulation.rtol", format!("{} is outside the useful range 0 < rtol < 0.1", s.rtol)));
+            return Err(self
+                .error("simulation.rtol", format!("{} is outside the useful range 0 < rtol < 0.1", s.rtol)));
         }
         for c in TolClass::ALL {
-            if !(s.atol.of(c) > 0.0) {
-                return Err(self.error(&format!("simulation.atol.{}", serde_json::to_value(c).unwrap().as_str().unwrap_or("")), "absolute tolerances must be positive"));
+            if s.atol.of(c).is_nan() || s.atol.of(c) <= 0.0 {
+                return Err(self.error(
+                    &format!("simulation.atol.{}", serde_json::to_value(c).unwrap().as_str().unwrap_or("")),
+                    "absolute tolerances must be positive",
+                ));
             }
         }
         if let Some(h) = s.step
@@ -405,17 +466,33 @@ impl LoadedScene {
             return Err(self.error("simulation.step", "must be positive"));
         }
         if s.method == Method::Rk4 && s.step.is_none() {
-            return Err(self.error("simulation.step", "method \"rk4\" needs a fixed `step`, e.g. step = \"1 us\""));
+            return Err(
+                self.error("simulation.step", "method \"rk4\" needs a fixed `step`, e.g. step = \"1 us\"")
+            );
         }
         if let (Some(lo), Some(hi)) = (s.min_step, s.max_step)
             && lo.value() >= hi.value()
         {
-            return Err(self.error("simulation.min_step", format!("min_step ({lo}) must be smaller than max_step ({hi})")));
+            return Err(self.error(
+                "simulation.min_step",
+                format!("min_step ({lo}) must be smaller than max_step ({hi})"),
+            ));
         }
-        if let Some(h) = s.max_step
-            && h.value() <= 0.0
-        {
-            return Err(self.error("simulation.max_step", "must be positive"));
+        for (key, h) in [("simulation.max_step", s.max_step), ("simulation.min_step", s.min_step)] {
+            if let Some(h) = h
+                && h.value() <= 0.0
+            {
+                return Err(self.error(key, "must be positive"));
+            }
+        }
+        for (key, v) in [
+            ("simulation.limits.length", s.limits.length.value()),
+            ("simulation.limits.velocity", s.limits.velocity.value()),
+            ("simulation.limits.angular_velocity", s.limits.angular_velocity.value()),
+        ] {
+            if v.is_nan() || v <= 0.0 {
+                return Err(self.error(key, "blow-up limits must be positive"));
+            }
         }
         let o = &self.scene.output;
         if o.rate.value() <= 0.0 {
@@ -424,7 +501,9 @@ impl LoadedScene {
         if let Some(t0) = o.start
             && (t0.value() < 0.0 || t0.value() >= s.duration.value())
         {
-            return Err(self.error("output.start", format!("must lie in [0, duration) = [0, {})", s.duration)));
+            return Err(
+                self.error("output.start", format!("must lie in [0, duration) = [0, {})", s.duration))
+            );
         }
         if self.scene.components.is_empty() {
             return Err(self.error("", "the scene has no [[component]]: add at least one body"));
@@ -454,7 +533,8 @@ impl LoadedScene {
             type_first(&mut raw);
             let e: Box<dyn ForceElement> = serde_path_to_error::deserialize(raw).map_err(|err| {
                 let inner = serde_path(err.path());
-                self.error(&if inner.is_empty() { key.clone() } else { format!("{key}.{inner}") }, friendly(err.inner().message()))
+                let at = if inner.is_empty() { key.clone() } else { format!("{key}.{inner}") };
+                self.error(&at, friendly(err.inner().message(), &at))
             })?;
             b.add_element(e);
         }

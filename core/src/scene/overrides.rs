@@ -19,9 +19,11 @@ pub struct Override {
 impl Override {
     /// Parse `path=value`.
     pub fn parse(s: &str) -> Result<Self, String> {
-        let (p, v) = s
-            .split_once('=')
-            .ok_or_else(|| format!("`--set {s}`: write `--set path.to.key=value`, e.g. `--set simulation.duration=\"0.5 s\"`"))?;
+        let (p, v) = s.split_once('=').ok_or_else(|| {
+            format!(
+                "`--set {s}`: write `--set path.to.key=value`, e.g. `--set simulation.duration=\"0.5 s\"`"
+            )
+        })?;
         let p = p.trim();
         if p.is_empty() || p.split('.').any(|seg| seg.is_empty()) {
             return Err(format!("`--set {s}`: the key path `{p}` has an empty segment"));
@@ -42,8 +44,10 @@ fn parse_value(text: &str) -> Value {
 /// (e.g. `component[1].mass`), for error messages.
 pub fn apply(root: &mut Table, o: &Override) -> Result<String, String> {
     let mut segs: Vec<&str> = o.path.split('.').collect();
-    // Shorthand: a first segment naming a component or element.
-    if !root.contains_key(segs[0]) {
+    // Shorthand: a first segment naming a component or element (any other first segment is a
+    // top-level key of the schema, written in the file or not).
+    const TOP_LEVEL: [&str; 6] = ["name", "description", "simulation", "output", "component", "element"];
+    if !root.contains_key(segs[0]) && !TOP_LEVEL.contains(&segs[0]) {
         let mut found = Vec::new();
         for list in ["component", "element"] {
             if let Some(Value::Array(a)) = root.get(list) {
@@ -59,13 +63,17 @@ pub fn apply(root: &mut Table, o: &Override) -> Result<String, String> {
             [] => {
                 let keys: Vec<_> = root.keys().map(|k| format!("`{k}`")).collect();
                 return Err(format!(
-                    "`--set {}`: the scene has no key or named component `{}`; top-level keys are {}",
-                    o.path,
+                    "the scene has no key or named component `{}`; top-level keys are {}",
                     segs[0],
                     keys.join(", ")
                 ));
             }
-            _ => return Err(format!("`--set {}`: `{}` names both a component and an element; write `component.{}` or `element.{}`", o.path, segs[0], segs[0], segs[0])),
+            _ => {
+                return Err(format!(
+                    "`{}` names both a component and an element; write `component.{}` or `element.{}`",
+                    segs[0], segs[0], segs[0]
+                ));
+            }
         }
     }
     let value = parse_value(&o.value);
@@ -74,7 +82,13 @@ pub fn apply(root: &mut Table, o: &Override) -> Result<String, String> {
     Ok(canonical)
 }
 
-fn set_in_table(t: &mut Table, segs: &[&str], value: Value, canonical: &mut String, path: &str) -> Result<(), String> {
+fn set_in_table(
+    t: &mut Table,
+    segs: &[&str],
+    value: Value,
+    canonical: &mut String,
+    path: &str,
+) -> Result<(), String> {
     let seg = segs[0];
     if !canonical.is_empty() {
         canonical.push('.');
@@ -90,18 +104,33 @@ fn set_in_table(t: &mut Table, segs: &[&str], value: Value, canonical: &mut Stri
     set_in_value(t.get_mut(seg).expect("present"), &segs[1..], value, canonical, path)
 }
 
-fn set_in_value(cur: &mut Value, segs: &[&str], value: Value, canonical: &mut String, path: &str) -> Result<(), String> {
+fn set_in_value(
+    cur: &mut Value,
+    segs: &[&str],
+    value: Value,
+    canonical: &mut String,
+    path: &str,
+) -> Result<(), String> {
     let seg = segs[0];
     match cur {
         Value::Table(t) => set_in_table(t, segs, value, canonical, path),
         Value::Array(a) => {
             let idx = match seg.parse::<usize>() {
                 Ok(i) if i < a.len() => i,
-                Ok(i) => return Err(format!("`--set {path}`: index {i} is past the end of `{canonical}` ({} entries)", a.len())),
-                Err(_) => a.iter().position(|v| v.get("name").and_then(Value::as_str) == Some(seg)).ok_or_else(|| {
-                    let names: Vec<_> = a.iter().filter_map(|v| v.get("name").and_then(Value::as_str)).map(|n| format!("`{n}`")).collect();
-                    format!("`--set {path}`: no entry named `{seg}` in `{canonical}`; names are {}", names.join(", "))
-                })?,
+                Ok(i) => {
+                    return Err(format!("index {i} is past the end of `{canonical}` ({} entries)", a.len()));
+                }
+                Err(_) => a
+                    .iter()
+                    .position(|v| v.get("name").and_then(Value::as_str) == Some(seg))
+                    .ok_or_else(|| {
+                        let names: Vec<_> = a
+                            .iter()
+                            .filter_map(|v| v.get("name").and_then(Value::as_str))
+                            .map(|n| format!("`{n}`"))
+                            .collect();
+                        format!("no entry named `{seg}` in `{canonical}`; names are {}", names.join(", "))
+                    })?,
             };
             canonical.push_str(&format!("[{idx}]"));
             if segs.len() == 1 {
@@ -110,6 +139,6 @@ fn set_in_value(cur: &mut Value, segs: &[&str], value: Value, canonical: &mut St
             }
             set_in_value(&mut a[idx], &segs[1..], value, canonical, path)
         }
-        _ => Err(format!("`--set {path}`: `{canonical}` is a value, not a table, so it has no key `{seg}`")),
+        _ => Err(format!("`{canonical}` is a value, not a table, so it has no key `{seg}`")),
     }
 }

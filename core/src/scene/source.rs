@@ -25,7 +25,8 @@ impl SourceMap {
 
     fn walk_table(&mut self, text: &str, prefix: &str, t: &DeTable) {
         for (k, v) in t.iter() {
-            let path = if prefix.is_empty() { k.get_ref().to_string() } else { format!("{prefix}.{}", k.get_ref()) };
+            let path =
+                if prefix.is_empty() { k.get_ref().to_string() } else { format!("{prefix}.{}", k.get_ref()) };
             self.entries.push((path.clone(), line_of(text, k.span().start)));
             self.walk_value(text, &path, v);
         }
@@ -39,9 +40,11 @@ impl SourceMap {
                     let p = format!("{path}[{i}]");
                     // An element of an array of tables starts at its first key.
                     let line = match item.get_ref() {
-                        DeValue::Table(t) if item.span().is_empty() => {
-                            t.iter().map(|(k, _)| line_of(text, k.span().start)).min().unwrap_or(line_of(text, v.span().start))
-                        }
+                        DeValue::Table(t) if item.span().is_empty() => t
+                            .iter()
+                            .map(|(k, _)| line_of(text, k.span().start))
+                            .min()
+                            .unwrap_or(line_of(text, v.span().start)),
                         _ => line_of(text, item.span().start),
                     };
                     self.entries.push((p.clone(), line));

@@ -60,7 +60,14 @@ pub struct Dopri5Options {
 impl Dopri5Options {
     /// Uniform tolerances, no limits (for tests and small systems).
     pub fn uniform(n: usize, rtol: f64, atol: f64) -> Self {
-        Dopri5Options { rtol, atol: vec![atol; n], limits: vec![f64::INFINITY; n], h0: None, h_max: f64::INFINITY, h_min: 0.0 }
+        Dopri5Options {
+            rtol,
+            atol: vec![atol; n],
+            limits: vec![f64::INFINITY; n],
+            h0: None,
+            h_max: f64::INFINITY,
+            h_min: 0.0,
+        }
     }
 }
 
@@ -84,7 +91,12 @@ pub struct Dopri5 {
 
 impl Dopri5 {
     /// Start at (t0, y0); evaluates f once.
-    pub fn new<S: OdeSystem>(sys: &mut S, t0: f64, y0: &[f64], opts: Dopri5Options) -> Result<Self, SolverError> {
+    pub fn new<S: OdeSystem>(
+        sys: &mut S,
+        t0: f64,
+        y0: &[f64],
+        opts: Dopri5Options,
+    ) -> Result<Self, SolverError> {
         let n = y0.len();
         assert_eq!(opts.atol.len(), n, "one absolute tolerance per state entry");
         let z = || vec![0.0; n];
@@ -235,7 +247,8 @@ impl Dopri5 {
             if !err.is_finite() {
                 // Either a step so large the stages left the physical range (shrink hard and
                 // retry), or a force that is not finite there (reported at the floor).
-                self.non_finite = self.k.iter().find_map(|k| first_non_finite(k)).or(first_non_finite(&self.y_new));
+                self.non_finite =
+                    self.k.iter().find_map(|k| first_non_finite(k)).or(first_non_finite(&self.y_new));
                 self.stats.rejected += 1;
                 self.rejected_last = true;
                 self.h = h * 0.1;
@@ -259,7 +272,8 @@ impl Dopri5 {
                     self.cont[1][i] = ydiff;
                     self.cont[2][i] = bspl;
                     self.cont[3][i] = ydiff - h * k7[i] - bspl;
-                    self.cont[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+                    self.cont[4][i] =
+                        h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
                 }
                 self.t_prev = t;
                 self.t = if h == remaining { t_end } else { t + h };

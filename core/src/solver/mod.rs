@@ -10,7 +10,10 @@
 //! Both stop with a [`SolverError`] that names the state entry at fault: a non-finite
 //! derivative, a step below the floor, or a state beyond its blow-up limit.
 
+// The kernels index several arrays in lockstep; index loops read clearer than zips there.
+#[allow(clippy::needless_range_loop)]
 mod dopri5;
+#[allow(clippy::needless_range_loop)]
 mod rk4;
 
 pub use dopri5::{Dopri5, Dopri5Options};
@@ -82,7 +85,9 @@ impl SolverError {
     /// The entry at fault.
     pub fn index(&self) -> usize {
         match *self {
-            SolverError::NonFinite { index, .. } | SolverError::StepTooSmall { index, .. } | SolverError::BlowUp { index, .. } => index,
+            SolverError::NonFinite { index, .. }
+            | SolverError::StepTooSmall { index, .. }
+            | SolverError::BlowUp { index, .. } => index,
         }
     }
     /// Describe the failure, naming the entry with `names`.
@@ -90,13 +95,20 @@ impl SolverError {
         let name = |i: usize| names.get(i).cloned().unwrap_or_else(|| format!("state[{i}]"));
         let unit = |i: usize| units.get(i).copied().unwrap_or("");
         match *self {
-            SolverError::NonFinite { t, index } => format!("at t = {t:.6e} s the derivative of `{}` is not finite (NaN or infinite)", name(index)),
+            SolverError::NonFinite { t, index } => format!(
+                "at t = {t:.6e} s the derivative of `{}` is not finite (NaN or infinite)",
+                name(index)
+            ),
             SolverError::StepTooSmall { t, h, index } => format!(
                 "at t = {t:.6e} s the step size fell to {h:.3e} s, below the floor; the largest error is in `{}` (a stiff or discontinuous force there?)",
                 name(index)
             ),
             SolverError::BlowUp { t, index, value, limit } => {
-                format!("at t = {t:.6e} s the state blew up: `{}` = {value:.4e} {u} exceeds the limit {limit:.4e} {u}", name(index), u = unit(index))
+                format!(
+                    "at t = {t:.6e} s the state blew up: `{}` = {value:.4e} {u} exceeds the limit {limit:.4e} {u}",
+                    name(index),
+                    u = unit(index)
+                )
             }
         }
     }
@@ -113,9 +125,9 @@ impl std::error::Error for SolverError {}
 #[derive(Debug)]
 pub enum Integrator {
     /// adaptive
-    Dopri5(Dopri5),
+    Dopri5(Box<Dopri5>),
     /// fixed step
-    Rk4(Rk4),
+    Rk4(Box<Rk4>),
 }
 
 impl Integrator {

@@ -20,11 +20,28 @@ pub struct Rk4 {
 
 impl Rk4 {
     /// Start at (t0, y0) with step h.
-    pub fn new<S: OdeSystem>(sys: &mut S, t0: f64, y0: &[f64], h: f64, limits: Vec<f64>) -> Result<Self, SolverError> {
+    pub fn new<S: OdeSystem>(
+        sys: &mut S,
+        t0: f64,
+        y0: &[f64],
+        h: f64,
+        limits: Vec<f64>,
+    ) -> Result<Self, SolverError> {
         assert!(h > 0.0, "RK4 step must be positive");
         let n = y0.len();
         let z = || vec![0.0; n];
-        let mut s = Rk4 { h, t: t0, t_prev: t0, y: y0.to_vec(), y_prev: y0.to_vec(), f_prev: z(), k: [z(), z(), z(), z()], tmp: z(), limits, stats: Stats::default() };
+        let mut s = Rk4 {
+            h,
+            t: t0,
+            t_prev: t0,
+            y: y0.to_vec(),
+            y_prev: y0.to_vec(),
+            f_prev: z(),
+            k: [z(), z(), z(), z()],
+            tmp: z(),
+            limits,
+            stats: Stats::default(),
+        };
         check_limits(t0, &s.y, &s.limits)?;
         sys.rhs(t0, &s.y, &mut s.k[0]);
         s.stats.rhs_evaluations += 1;
@@ -107,7 +124,8 @@ impl Rk4 {
             s.powi(3) - s * s,
         );
         for i in 0..out.len() {
-            out[i] = h00 * self.y_prev[i] + h10 * h * self.f_prev[i] + h01 * self.y[i] + h11 * h * self.k[0][i];
+            out[i] =
+                h00 * self.y_prev[i] + h10 * h * self.f_prev[i] + h01 * self.y[i] + h11 * h * self.k[0][i];
         }
     }
 }
