@@ -55,6 +55,7 @@ fn max_oscillator_error(scene: &str, c: f64) -> f64 {
 #[test]
 fn harmonic_oscillator_matches_closed_form_over_100_periods() {
     let err = max_oscillator_error(&oscillator("", "0 N s/m"), 0.0);
+    eprintln!("measured: max relative position error {err:.3e} over 100 periods");
     assert!(err < 1e-6, "max relative position error {err:.3e} over 100 periods");
 }
 
@@ -64,6 +65,7 @@ fn damped_oscillator_matches_closed_form_over_100_periods() {
     // range is exercised.
     let c = 2.0 * 0.002 * (4.0 * PI * PI).sqrt();
     let err = max_oscillator_error(&oscillator("", &format!("{c} N s/m")), c);
+    eprintln!("measured: max relative position error {err:.3e} over 100 periods");
     assert!(err < 1e-6, "max relative position error {err:.3e} over 100 periods");
 }
 
@@ -73,6 +75,7 @@ fn rk4_converges_at_fourth_order() {
     let e1 = max_oscillator_error(&oscillator("method = \"rk4\"\nstep = \"4 ms\"", "0 N s/m"), 0.0);
     let e2 = max_oscillator_error(&oscillator("method = \"rk4\"\nstep = \"2 ms\"", "0 N s/m"), 0.0);
     let order = (e1 / e2).log2();
+    eprintln!("measured: RK4 observed order {order:.3} (errors {e1:.3e} at 4 ms, {e2:.3e} at 2 ms)");
     assert!((3.8..4.2).contains(&order), "observed order {order:.3} (errors {e1:.3e}, {e2:.3e})");
 }
 
@@ -123,6 +126,9 @@ fn torque_free_body_conserves_energy_and_angular_momentum() {
         }
     });
     assert!(flips >= 2, "the body should tumble about its intermediate axis, saw {flips} flips");
+    eprintln!(
+        "measured: energy drift {worst_e:.3e}, |L| drift {worst_l:.3e}, L direction drift {worst_dir:.3e}"
+    );
     assert!(worst_e < 1e-9, "energy drift {worst_e:.3e}");
     assert!(worst_l < 1e-9, "|L| drift {worst_l:.3e}");
     // The direction needs the quaternion kinematics too.
@@ -171,6 +177,9 @@ fn symmetric_top_precesses_at_the_analytic_rate() {
     let t_end = *times.last().unwrap();
     let measured_space = (us.last().unwrap() - us[0]) / t_end;
     let measured_body = (ub.last().unwrap() - ub[0]) / t_end;
+    eprintln!(
+        "measured: space precession {measured_space:.9} rad/s (analytic {rate_space:.9}), body {measured_body:.9} (analytic {rate_body:.9})"
+    );
     assert!(
         (measured_space - rate_space).abs() / rate_space < 1e-6,
         "space precession {measured_space} vs {rate_space}"
@@ -237,6 +246,13 @@ fn check_jeffcott(rpm: f64, steady_from: f64, lateral: [usize; 2], scene: &str, 
     let z_sim = nalgebra::Complex::new(b, a);
     for (what, sim) in [("y", y_sim), ("z", z_sim)] {
         let rel = (sim - yc).norm() / yc.norm();
+        eprintln!(
+            "measured: {rpm} rpm {what}: |Y| {:.6e} m (analytic {:.6e}), phase {:.6} rad (analytic {:.6}), complex error {rel:.2e}",
+            sim.norm(),
+            yc.norm(),
+            sim.arg(),
+            yc.arg()
+        );
         assert!(
             rel < 1e-3,
             "{rpm} rpm {what}: amplitude {:.6e} m phase {:.5} rad vs analytic {:.6e} m {:.5} rad (complex error {rel:.2e})",
@@ -348,6 +364,7 @@ fn gyroscopic_terms_do_no_work() {
         cross_coupled = cross_coupled.max(y[4].abs());
     }
     assert!(cross_coupled > 1e-4, "the spinning disk must couple θ_y into θ_z, max θ_z {cross_coupled:.3e}");
+    eprintln!("measured: gyroscopic energy drift {worst:.3e}");
     assert!(worst < 1e-8, "energy drift {worst:.3e}");
 }
 

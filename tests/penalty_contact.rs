@@ -48,6 +48,7 @@ fn ball_comes_to_rest_at_the_static_penetration() {
     let (_, y, _) = integrate(&s, 0.1, |_, _, _| {});
     let delta = (0.1 * 9.80665 / 1e8f64).powf(2.0 / 3.0);
     let z_expected = 0.01 - delta;
+    eprintln!("measured: rest height error {:.3e} of δ = {delta:.4e} m", (y[2] - z_expected).abs() / delta);
     assert!(
         (y[2] - z_expected).abs() < 1e-4 * delta,
         "rest height {} vs {z_expected} (δ = {delta:.4e} m)",
@@ -76,6 +77,7 @@ fn undamped_bounces_conserve_energy() {
         was_in = inside;
     });
     assert!(contacts >= 3, "expected several bounces, saw {contacts}");
+    eprintln!("measured: {contacts} bounces, energy drift {worst:.3e}");
     assert!(worst < 1e-6, "energy drift {worst:.3e}");
 }
 
@@ -90,6 +92,7 @@ fn sliding_ball_ends_up_rolling_at_five_sevenths_of_its_speed() {
     let s = load(&ball_on_floor(z0, 1.0, 0.0, "5 N s/m", 0.3, 0.3));
     let (_, y, _) = integrate(&s, 0.01, |_, _, _| {});
     let (vx, wy) = (y[7], y[11]);
+    eprintln!("measured: final speed {vx:.6} m/s (analytic {:.6}), ω r {:.6}", 5.0 / 7.0, wy * 0.01);
     assert!((vx - 5.0 / 7.0).abs() < 1e-3 * 5.0 / 7.0, "final speed {vx}, expected {}", 5.0 / 7.0);
     // rolling without slip: v = ω r (ω about +y for motion along +x with the floor below)
     assert!((wy * 0.01 - vx).abs() < 1e-3 * vx, "ω r = {} vs v = {vx}", wy * 0.01);
