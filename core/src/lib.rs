@@ -13,6 +13,7 @@
 pub mod body;
 pub mod components;
 pub mod element;
+pub mod fem;
 pub mod joint;
 pub mod math;
 pub mod model;

@@ -61,6 +61,8 @@ pub struct FlexibleBody {
     pub q0: DVector<f64>,
     /// Initial velocities q̇(0).
     pub v0: DVector<f64>,
+    /// DOFs held at zero (pinned supports): their rows and columns leave the equations.
+    pub fixed: Vec<bool>,
     chol: Option<Cholesky<f64, Dyn>>,
 }
 
@@ -115,6 +117,7 @@ impl FlexibleBody {
             spinning: Vec::new(),
             q0: DVector::zeros(n),
             v0: DVector::zeros(n),
+            fixed: vec![false; n],
             chol: None,
         })
     }
@@ -140,17 +143,44 @@ impl FlexibleBody {
         self.mass[(b + 4, b + 4)] += diametral;
     }
 
-    /// Factor M. Called once by the model builder after all attachments are added.
+    /// Hold DOF `dof` (global index in this body) at zero.
+    pub fn fix(&mut self, dof: usize) {
+        self.fixed[dof] = true;
+    }
+
+    /// Indices of the DOFs that are not fixed.
+    pub fn free_dofs(&self) -> Vec<usize> {
+        (0..self.dofs()).filter(|&i| !self.fixed[i]).collect()
+    }
+
+    /// Factor M. Called once by the model builder after all attachments are added. Fixed DOFs
+    /// get an identity row and column in the factored matrix and zero rows and columns in
+    /// C, K and G, so they stay at zero and exert nothing on the free DOFs.
     pub fn factor(&mut self) -> Result<(), String> {
-        let chol = Cholesky::new(self.mass.clone()).ok_or_else(|| {
+        let mut m = self.mass.clone();
+        for i in (0..self.dofs()).filter(|&i| self.fixed[i]) {
+            for mat in [&mut m, &mut self.damping, &mut self.stiffness, &mut self.gyroscopic] {
+                mat.row_mut(i).fill(0.0);
+                mat.column_mut(i).fill(0.0);
+            }
+            m[(i, i)] = 1.0;
+            self.q0[i] = 0.0;
+            self.v0[i] = 0.0;
+        }
+        let chol = Cholesky::new(m).ok_or_else(|| {
             "mass matrix is not positive definite: every DOF needs mass or inertia (did you give a node no mass, or a tilt no inertia?)".to_string()
         })?;
         self.chol = Some(chol);
         Ok(())
     }
 
-    /// Solve M·x = b in place.
+    /// Solve M·x = b in place (x = 0 on fixed DOFs).
     pub fn solve_mass(&self, b: &mut DVector<f64>) {
+        for (i, f) in self.fixed.iter().enumerate() {
+            if *f {
+                b[i] = 0.0;
+            }
+        }
         self.chol
             .as_ref()
             .expect("flexible body mass matrix not factored: build the model with ModelBuilder")

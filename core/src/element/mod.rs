@@ -1,6 +1,6 @@
 //! Force elements: everything that produces load. The `ForceElement` trait, and the generic
 //! elements every machine can reuse (gravity, linear spring–damper, point force, rotating
-//! unbalance, penalty contact between parry3d shapes). Plugins add elements by implementing
+//! unbalance, linear bearing, penalty contact between parry3d shapes). Plugins add elements by implementing
 //! the trait with `#[typetag::serde(name = "...")]`; a scene lists them under `[[element]]`.
 //!
 //! An element is deserialised with names (`body = "disk"`), then `bind` resolves those names
@@ -8,12 +8,14 @@
 
 mod contact;
 mod gravity;
+mod linear_bearing;
 mod point_force;
 mod spring_damper;
 mod unbalance;
 
 pub use contact::{ContactShape, PenaltyContact};
 pub use gravity::Gravity;
+pub use linear_bearing::{Coefficients, LinearBearing, TableRow};
 pub use point_force::PointForce;
 pub use spring_damper::{Axes6, SpringDamper};
 pub use unbalance::Unbalance;
