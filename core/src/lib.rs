@@ -10,6 +10,7 @@
 //! - [`record`]: NPY output of declared channels and `summary.json`;
 //! - [`sim`]: one run from a loaded scene, wiring the pieces together.
 
+pub mod analysis;
 pub mod body;
 pub mod components;
 pub mod element;

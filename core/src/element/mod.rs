@@ -53,6 +53,12 @@ pub trait ForceElement: Send + Sync + Debug {
     }
     /// Add this element's loads at the instant `ctx`.
     fn apply(&mut self, ctx: &Context, loads: &mut Loads);
+    /// Whether this element is an excitation (a prescribed time-varying load, e.g. an
+    /// unbalance) rather than a reaction to the motion. Static and linearised analyses leave
+    /// excitations out of the operating point and treat them as harmonic inputs at 1× speed.
+    fn is_excitation(&self) -> bool {
+        false
+    }
     /// Potential energy stored in the element (J), for energy checks; 0 if non-conservative.
     fn potential_energy(&self, _ctx: &Context) -> f64 {
         0.0

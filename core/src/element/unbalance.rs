@@ -99,6 +99,9 @@ impl ForceElement for Unbalance {
         self.last = f;
         loads.add(target, f, Vec3::zeros());
     }
+    fn is_excitation(&self) -> bool {
+        true
+    }
     fn signals(&self) -> Vec<SignalSpec> {
         vec![SignalSpec::new("force.y", "N"), SignalSpec::new("force.z", "N")]
     }

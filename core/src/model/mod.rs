@@ -265,12 +265,38 @@ pub struct Model {
     pub element_signals: Vec<Vec<SignalSpec>>,
     ws: Workspace,
     evaluations: u64,
+    elements_on: ElementFilter,
+}
+
+/// Which elements `rhs` evaluates (analyses separate excitations from the rest).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ElementFilter {
+    /// every element (time integration)
+    #[default]
+    All,
+    /// all but excitations (operating point, linearisation)
+    NoExcitations,
+    /// excitations only (harmonic input of a frequency response)
+    OnlyExcitations,
 }
 
 impl Model {
     /// Number of state entries.
     pub fn state_len(&self) -> usize {
         self.structure.layout.len()
+    }
+
+    /// Choose which elements the right-hand side evaluates (default: all).
+    pub fn set_element_filter(&mut self, f: ElementFilter) {
+        self.elements_on = f;
+    }
+
+    /// Replace every speed profile by the constant speed `omega` (rad/s): the operating point of
+    /// the linearised analyses, which assume one spin speed for the whole machine.
+    pub fn set_constant_speed(&mut self, omega: f64) {
+        for p in &mut self.structure.speeds {
+            *p = SpeedProfile::constant(omega);
+        }
     }
 
     /// Right-hand-side evaluations so far.
@@ -333,16 +359,23 @@ impl Model {
             attached: &self.ws.attached_kin,
             spins: &self.ws.spins,
         };
+        let filter = self.elements_on;
         for e in self.elements.iter_mut() {
-            e.apply(&ctx, &mut self.ws.loads);
+            let on = match filter {
+                ElementFilter::All => true,
+                ElementFilter::NoExcitations => !e.is_excitation(),
+                ElementFilter::OnlyExcitations => e.is_excitation(),
+            };
+            if on {
+                e.apply(&ctx, &mut self.ws.loads);
+            }
         }
     }
 
     /// dy/dt at (t, y). Allocates nothing.
     pub fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluations += 1;
-        self.prepare(t, y);
-        self.apply_elements(t, y);
+        self.forces(t, y);
         let s = &self.structure;
         let ws = &mut self.ws;
         for (i, b) in s.rigid.iter().enumerate() {
@@ -350,6 +383,31 @@ impl Model {
             let (f, tau) = ws.loads.rigid[i];
             b.derivative(&y[o..o + RIGID_STATE_LEN], &f, &tau, &mut dy[o..o + RIGID_STATE_LEN]);
         }
+        for (i, fb) in s.flex.iter().enumerate() {
+            let o = s.layout.flex_offset[i];
+            let n = fb.dofs();
+            let rhs = &mut ws.flex_rhs[i];
+            fb.solve_mass(rhs);
+            dy[o..o + n].copy_from_slice(&y[o + n..o + 2 * n]);
+            dy[o + n..o + 2 * n].copy_from_slice(rhs.as_slice());
+        }
+    }
+
+    /// Generalised forces on every flexible body at (t, y), before the mass matrix is applied:
+    /// element loads (including those on attached bodies) − K q − C q̇ − Ω G q̇ − attached
+    /// gyroscopic terms. Linearised analyses differentiate this, which keeps M⁻¹ (and its
+    /// conditioning) out of their stiffness and damping matrices.
+    pub fn generalized_forces(&mut self, t: f64, y: &[f64]) -> &[DVector<f64>] {
+        self.forces(t, y);
+        &self.ws.flex_rhs
+    }
+
+    /// Evaluate elements and assemble rigid-body loads and flexible-body force vectors.
+    fn forces(&mut self, t: f64, y: &[f64]) {
+        self.prepare(t, y);
+        self.apply_elements(t, y);
+        let s = &self.structure;
+        let ws = &mut self.ws;
         // Loads on attached bodies go to their host nodes (the spin torque to the drive).
         for (i, a) in s.attached.iter().enumerate() {
             let (f, tau) = ws.loads.attached[i];
@@ -379,9 +437,6 @@ impl Model {
                 rhs[b + 3] -= h * v[b + 4];
                 rhs[b + 4] += h * v[b + 3];
             }
-            fb.solve_mass(rhs);
-            dy[o..o + n].copy_from_slice(&y[o + n..o + 2 * n]);
-            dy[o + n..o + 2 * n].copy_from_slice(rhs.as_slice());
         }
     }
 

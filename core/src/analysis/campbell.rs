@@ -1,0 +1,115 @@
+//! Campbell diagram: modes over a speed range, and the critical speeds where a forward-whirl
+//! mode's frequency crosses an excitation order (1× by default): f_i(Ω) = k·Ω/2π, found by
+//! linear interpolation between neighbouring speeds. Backward-whirl crossings are listed apart
+//! (an isotropic rotor's unbalance does not excite them).
+
+use super::linear::AnalysisError;
+use super::modal::{ModalResult, Whirl, modal};
+use crate::model::Model;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// A crossing of a mode with an order line.
+#[derive(Clone, Debug, Serialize)]
+pub struct Critical {
+    /// Speed (rpm).
+    pub speed_rpm: f64,
+    /// Frequency there (Hz).
+    pub frequency_hz: f64,
+    /// Mode index (1-based, by frequency).
+    pub mode: usize,
+    /// Order k of the line f = kΩ/2π.
+    pub order: f64,
+    /// Whirl of the mode there.
+    pub whirl: Whirl,
+}
+
+/// The Campbell diagram.
+#[derive(Clone, Debug)]
+pub struct CampbellResult {
+    /// Speeds (rpm).
+    pub speeds_rpm: Vec<f64>,
+    /// Modal results at each speed.
+    pub points: Vec<ModalResult>,
+    /// Number of modes tracked (by frequency rank).
+    pub modes: usize,
+    /// Orders.
+    pub orders: Vec<f64>,
+    /// Forward (and axial) crossings.
+    pub criticals: Vec<Critical>,
+    /// Backward crossings.
+    pub backward: Vec<Critical>,
+}
+
+/// Run modal analyses at each speed (rpm) and find crossings with `orders`.
+pub fn campbell(model: &mut Model, speeds_rpm: &[f64], modes: usize, orders: &[f64]) -> Result<CampbellResult, AnalysisError> {
+    let mut points = Vec::with_capacity(speeds_rpm.len());
+    for &rpm in speeds_rpm {
+        points.push(modal(model, rpm * PI / 30.0)?);
+    }
+    let mut criticals = Vec::new();
+    let mut backward = Vec::new();
+    for &order in orders {
+        for m in 0..modes {
+            for w in points.windows(2) {
+                let (Some(a), Some(b)) = (w[0].modes.get(m), w[1].modes.get(m)) else { continue };
+                let ga = a.frequency_hz - order * w[0].speed_rpm / 60.0;
+                let gb = b.frequency_hz - order * w[1].speed_rpm / 60.0;
+                if ga == 0.0 || ga.signum() == gb.signum() {
+                    if gb != 0.0 || ga == 0.0 {
+                        continue;
+                    }
+                }
+                let s = ga / (ga - gb);
+                let rpm = w[0].speed_rpm + s * (w[1].speed_rpm - w[0].speed_rpm);
+                let c = Critical {
+                    speed_rpm: rpm,
+                    frequency_hz: a.frequency_hz + s * (b.frequency_hz - a.frequency_hz),
+                    mode: m + 1,
+                    order,
+                    whirl: if s < 0.5 { a.whirl } else { b.whirl },
+                };
+                match c.whirl {
+                    Whirl::Backward => backward.push(c),
+                    Whirl::Mixed if a.whirl == Whirl::Backward || b.whirl == Whirl::Backward => backward.push(c),
+                    _ => criticals.push(c),
+                }
+            }
+        }
+    }
+    criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
+    backward.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
+    Ok(CampbellResult { speeds_rpm: speeds_rpm.to_vec(), points, modes, orders: orders.to_vec(), criticals, backward })
+}
+
+impl CampbellResult {
+    /// `campbell.csv`: speed, then frequency, damping ratio and whirl of each mode.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("speed_rpm");
+        for m in 1..=self.modes {
+            s.push_str(&format!(",mode{m}_hz,mode{m}_damping_ratio,mode{m}_whirl"));
+        }
+        s.push('\n');
+        for p in &self.points {
+            s.push_str(&format!("{}", p.speed_rpm));
+            for m in 0..self.modes {
+                match p.modes.get(m) {
+                    Some(md) => s.push_str(&format!(",{},{},{}", md.frequency_hz, md.damping_ratio, md.whirl.as_str())),
+                    None => s.push_str(",,,"),
+                }
+            }
+            s.push('\n');
+        }
+        s
+    }
+
+    /// `criticals.json`: `{"critical_speeds_rpm": [...], ...details}`.
+    pub fn criticals_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "critical_speeds_rpm": self.criticals.iter().map(|c| c.speed_rpm).collect::<Vec<_>>(),
+            "orders": self.orders,
+            "crossings": self.criticals,
+            "backward_crossings": self.backward,
+        })
+    }
+}

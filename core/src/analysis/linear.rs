@@ -1,0 +1,193 @@
+//! The operating point and the linearisation every rotordynamic analysis starts from.
+//!
+//! At a constant spin speed Ω (every speed profile of the model set to Ω), the static
+//! equilibrium q₀ makes the generalised forces f(q₀, q̇ = 0) of every flexible body vanish on
+//! its free DOFs, excitations left out (Newton). Around it
+//!
+//!   M q̈ + C_eff q̇ + K_eff q = F̂ e^{iΩt},   K_eff = −∂f/∂q,  C_eff = −∂f/∂q̇ (C + ΩG + elements),
+//!
+//! with the Jacobians by central differences of the model's own force evaluation
+//! (`Model::generalized_forces`). That includes every element — linear bearings now, ball
+//! bearings at their operating point later — with no special code, is exact up to rounding for
+//! linear elements, and keeps M⁻¹ out of K_eff and C_eff.
+
+use crate::body::NODE_DOFS;
+use crate::math::{DMatrix, DVector};
+use crate::model::{ElementFilter, Model};
+
+/// Why an analysis cannot run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AnalysisError {
+    /// The model has no flexible body, or has free rigid bodies.
+    #[error("{0}")]
+    Unsupported(String),
+    /// Newton did not find the static equilibrium.
+    #[error("static equilibrium not found: {0}")]
+    NoEquilibrium(String),
+    /// A linear solve failed.
+    #[error("{0}")]
+    Singular(String),
+}
+
+/// One generalised coordinate of a flexible body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dof {
+    /// flexible body index
+    pub flex: usize,
+    /// node index
+    pub node: usize,
+    /// 0..5: u_x, u_y, u_z, θ_y, θ_z
+    pub component: usize,
+    /// index of q in the state vector
+    pub state: usize,
+    /// index of q̇ in the state vector
+    pub state_rate: usize,
+}
+
+/// The linearised system at an operating point, on the free DOFs.
+#[derive(Clone, Debug)]
+pub struct Linearization {
+    /// Spin speed (rad/s).
+    pub speed: f64,
+    /// Free DOFs, in order.
+    pub dofs: Vec<Dof>,
+    /// The operating point (full state).
+    pub state: Vec<f64>,
+    /// Mass matrix M.
+    pub mass: DMatrix<f64>,
+    /// Effective stiffness K_eff = −∂f/∂q.
+    pub stiffness: DMatrix<f64>,
+    /// Effective damping C_eff = −∂f/∂q̇ (includes Ω G).
+    pub damping: DMatrix<f64>,
+}
+
+/// The free DOFs of every flexible body; an error if the model has free rigid bodies.
+pub fn free_dofs(model: &Model) -> Result<Vec<Dof>, AnalysisError> {
+    let s = &model.structure;
+    if !s.rigid.is_empty() {
+        let names: Vec<_> = s.rigid.iter().take(5).map(|b| format!("`{}`", b.name)).collect();
+        return Err(AnalysisError::Unsupported(format!(
+            "linearised analyses work on flexible bodies (rotors) only; this scene has free rigid bodies: {}",
+            names.join(", ")
+        )));
+    }
+    if s.flex.is_empty() {
+        return Err(AnalysisError::Unsupported("the scene has no flexible body (no `shaft` or `linear_flexible_body`)".into()));
+    }
+    let mut dofs = Vec::new();
+    for (fi, f) in s.flex.iter().enumerate() {
+        let o = s.layout.flex_offset[fi];
+        let n = f.dofs();
+        for i in f.free_dofs() {
+            dofs.push(Dof { flex: fi, node: i / NODE_DOFS, component: i % NODE_DOFS, state: o + i, state_rate: o + n + i });
+        }
+    }
+    Ok(dofs)
+}
+
+/// Finite-difference step for coordinate values around `v`.
+fn step(v: f64) -> f64 {
+    1e-8 * v.abs().max(1e-3)
+}
+
+/// Generalised forces on the free DOFs.
+fn forces(model: &mut Model, t: f64, y: &[f64], dofs: &[Dof], out: &mut DVector<f64>) {
+    let f = model.generalized_forces(t, y);
+    for (k, d) in dofs.iter().enumerate() {
+        let n = d.node * NODE_DOFS + d.component;
+        out[k] = f[d.flex][n];
+    }
+}
+
+/// K_eff = −∂f/∂q and C_eff = −∂f/∂q̇ at (t, y) by central differences.
+fn jacobians(model: &mut Model, t: f64, y: &[f64], dofs: &[Dof]) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = dofs.len();
+    let mut k = DMatrix::zeros(n, n);
+    let mut c = DMatrix::zeros(n, n);
+    let mut yp = y.to_vec();
+    let (mut fp, mut fm) = (DVector::zeros(n), DVector::zeros(n));
+    for (j, dof) in dofs.iter().enumerate() {
+        for (idx, target) in [(dof.state, &mut k), (dof.state_rate, &mut c)] {
+            let h = step(y[idx]);
+            yp[idx] = y[idx] + h;
+            forces(model, t, &yp, dofs, &mut fp);
+            yp[idx] = y[idx] - h;
+            forces(model, t, &yp, dofs, &mut fm);
+            yp[idx] = y[idx];
+            target.set_column(j, &((&fm - &fp) / (2.0 * h)));
+        }
+    }
+    (k, c)
+}
+
+/// Mass matrix on the free DOFs.
+fn free_mass(model: &Model, dofs: &[Dof]) -> DMatrix<f64> {
+    let n = dofs.len();
+    DMatrix::from_fn(n, n, |i, j| {
+        let (a, b) = (&dofs[i], &dofs[j]);
+        if a.flex != b.flex {
+            return 0.0;
+        }
+        model.structure.flex[a.flex].mass[(a.node * NODE_DOFS + a.component, b.node * NODE_DOFS + b.component)]
+    })
+}
+
+/// Static equilibrium at constant speed `omega` (excitations left out), by Newton.
+pub fn static_equilibrium(model: &mut Model, omega: f64) -> Result<Vec<f64>, AnalysisError> {
+    let dofs = free_dofs(model)?;
+    model.set_constant_speed(omega);
+    model.set_element_filter(ElementFilter::NoExcitations);
+    let mut y = model.initial_state();
+    for d in &dofs {
+        y[d.state_rate] = 0.0;
+    }
+    let n = dofs.len();
+    let mut f = DVector::zeros(n);
+    let mut result = Err(AnalysisError::NoEquilibrium("Newton did not converge in 50 iterations".into()));
+    for _ in 0..50 {
+        forces(model, 0.0, &y, &dofs, &mut f);
+        let (k, _) = jacobians(model, 0.0, &y, &dofs);
+        let Some(dq) = k.lu().solve(&f) else {
+            result = Err(AnalysisError::Singular(
+                "the stiffness is singular: the rotor has a free rigid-body motion (add supports, an axial one too)".into(),
+            ));
+            break;
+        };
+        let scale = dofs.iter().map(|d| y[d.state].abs()).fold(1e-9, f64::max);
+        for (k, d) in dofs.iter().enumerate() {
+            y[d.state] += dq[k];
+        }
+        if dq.amax() <= 1e-12 * scale.max(1e-6) {
+            result = Ok(());
+            break;
+        }
+    }
+    model.set_element_filter(ElementFilter::All);
+    result.map(|_| y)
+}
+
+/// Linearise at constant speed `omega` about the static equilibrium.
+pub fn linearize(model: &mut Model, omega: f64) -> Result<Linearization, AnalysisError> {
+    let y = static_equilibrium(model, omega)?;
+    let dofs = free_dofs(model)?;
+    model.set_element_filter(ElementFilter::NoExcitations);
+    let (stiffness, damping) = jacobians(model, 0.0, &y, &dofs);
+    model.set_element_filter(ElementFilter::All);
+    let mass = free_mass(model, &dofs);
+    Ok(Linearization { speed: omega, dofs, state: y, mass, stiffness, damping })
+}
+
+/// Complex amplitude F̂ of the excitations' generalised forces at 1× speed, so that the
+/// excitation is Re(F̂ e^{iΩt}): F̂ = F(0) − i·F(π/(2Ω)).
+pub fn harmonic_excitation(model: &mut Model, lin: &Linearization) -> DVector<nalgebra::Complex<f64>> {
+    let n = lin.dofs.len();
+    let (mut f0, mut f1, mut base0, mut base1) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
+    let quarter = if lin.speed != 0.0 { std::f64::consts::FRAC_PI_2 / lin.speed } else { 0.0 };
+    model.set_element_filter(ElementFilter::NoExcitations);
+    forces(model, 0.0, &lin.state, &lin.dofs, &mut base0);
+    forces(model, quarter, &lin.state, &lin.dofs, &mut base1);
+    model.set_element_filter(ElementFilter::All);
+    forces(model, 0.0, &lin.state, &lin.dofs, &mut f0);
+    forces(model, quarter, &lin.state, &lin.dofs, &mut f1);
+    DVector::from_fn(n, |k, _| nalgebra::Complex::new(f0[k] - base0[k], -(f1[k] - base1[k])))
+}

@@ -1,0 +1,46 @@
+//! Static deflection under gravity and constant loads (excitations left out), at a speed.
+
+use super::linear::{AnalysisError, free_dofs, static_equilibrium};
+use super::modal::node_table;
+use crate::model::Model;
+use serde::Serialize;
+
+/// Static displacements of every node.
+#[derive(Clone, Debug, Serialize)]
+pub struct StaticResult {
+    /// Speed (rpm).
+    pub speed_rpm: f64,
+    /// Node labels.
+    pub nodes: Vec<String>,
+    /// Axial positions (m).
+    pub x: Vec<f64>,
+    /// (u_x, u_y, u_z, θ_y, θ_z) per node (m, rad).
+    pub displacement: Vec<[f64; 5]>,
+}
+
+/// Static deflection at `omega` (rad/s).
+pub fn static_deflection(model: &mut Model, omega: f64) -> Result<StaticResult, AnalysisError> {
+    let y = static_equilibrium(model, omega)?;
+    let _ = free_dofs(model)?;
+    let (nodes, x) = node_table(model);
+    let mut displacement = Vec::new();
+    for (fi, f) in model.structure.flex.iter().enumerate() {
+        let o = model.structure.layout.flex_offset[fi];
+        for n in 0..f.nodes.len() {
+            let b = o + n * 5;
+            displacement.push([y[b], y[b + 1], y[b + 2], y[b + 3], y[b + 4]]);
+        }
+    }
+    Ok(StaticResult { speed_rpm: omega * 30.0 / std::f64::consts::PI, nodes, x, displacement })
+}
+
+impl StaticResult {
+    /// CSV: node, x, and the five displacements.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("node,x_m,u_x_m,u_y_m,u_z_m,theta_y_rad,theta_z_rad\n");
+        for ((n, x), d) in self.nodes.iter().zip(&self.x).zip(&self.displacement) {
+            s.push_str(&format!("{n},{x},{},{},{},{},{}\n", d[0], d[1], d[2], d[3], d[4]));
+        }
+        s
+    }
+}

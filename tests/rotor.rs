@@ -1,0 +1,270 @@
+//! Validation of the elastic rotor (issue 3) against closed forms and the reference FE numbers
+//! of physics-notes §6 (checks/rotor_fe.py).
+
+mod common;
+
+use raceway_core::analysis::{Whirl, campbell, modal, static_deflection, unbalance_response};
+use raceway_core::scene::LoadedScene;
+use std::f64::consts::PI;
+
+fn scene_file(name: &str) -> LoadedScene {
+    let path = format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"));
+    LoadedScene::from_file(std::path::Path::new(&path), &[]).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Lateral frequencies at standstill, one per pair of identical y/z modes.
+fn lateral_frequencies(text: &str, speed_rpm: f64) -> Vec<f64> {
+    let mut model = common::load(text).build().unwrap();
+    let r = modal(&mut model, speed_rpm * PI / 30.0).unwrap();
+    let mut f: Vec<f64> = r.modes.iter().filter(|m| m.whirl != Whirl::Axial).map(|m| m.frequency_hz).collect();
+    f.dedup_by(|a, b| (*a - *b).abs() < 1e-6 * b.abs());
+    f
+}
+
+fn pinned_shaft(length: f64, d: f64, elements: usize, shear: &str) -> String {
+    format!(
+        r#"
+[simulation]
+duration = "1 s"
+
+[[component]]
+type = "shaft"
+name = "rotor"
+material = "steel"
+shear = "{shear}"
+segments = [{{ length = "{length} m", outer_diameter = "{d} m", elements = {elements} }}]
+supports = [
+  {{ node = 0, fixed = ["u_x", "u_y", "u_z"] }},
+  {{ node = {elements}, fixed = ["u_y", "u_z"] }},
+]
+"#
+    )
+}
+
+const E: f64 = 208e9;
+const NU: f64 = 0.3;
+const RHO: f64 = 7800.0;
+
+/// Euler–Bernoulli pinned–pinned beam: f_n = (nπ/L)² √(EI/ρA) / 2π.
+fn euler_bernoulli(n: usize, l: f64, d: f64) -> f64 {
+    let (a, i) = (PI * d * d / 4.0, PI * d.powi(4) / 64.0);
+    (n as f64 * PI / l).powi(2) * (E * i / (RHO * a)).sqrt() / (2.0 * PI)
+}
+
+/// Timoshenko pinned–pinned beam with rotary inertia and shear (Cowper κ): the lower root of
+/// (ρAω² − κGAk²)(ρIω² − EIk² − κGA) − (κGAk)² = 0 with k = nπ/L (Timoshenko 1921; Han,
+/// Benaroya & Wei, JSV 225 (1999) 935, simply supported case).
+fn timoshenko(n: usize, l: f64, d: f64) -> f64 {
+    let (a, i) = (PI * d * d / 4.0, PI * d.powi(4) / 64.0);
+    let kappa = 6.0 * (1.0 + NU) / (7.0 + 6.0 * NU);
+    let g = E / (2.0 * (1.0 + NU));
+    let k = n as f64 * PI / l;
+    let kga = kappa * g * a;
+    // quadratic in x = ω²: (ρA)(ρI) x² − [ρA(EIk² + κGA) + ρI κGA k²] x + κGA k² EI k² = 0
+    let qa = RHO * a * RHO * i;
+    let qb = -(RHO * a * (E * i * k * k + kga) + RHO * i * kga * k * k);
+    let qc = kga * k * k * E * i * k * k;
+    let x = (-qb - (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
+    x.sqrt() / (2.0 * PI)
+}
+
+#[test]
+fn slender_pinned_shaft_matches_euler_bernoulli() {
+    // L/d = 50, shear deformation off (`shear = "none"`); the rotary inertia the element keeps
+    // lowers the third mode by ≈ (3π r_g/L)²/2 ≈ 0.1 %. Tolerance 0.5 %.
+    let (l, d) = (1.0, 0.02);
+    let f = lateral_frequencies(&pinned_shaft(l, d, 20, "none"), 0.0);
+    for n in 1..=3 {
+        let exact = euler_bernoulli(n, l, d);
+        let err = (f[n - 1] - exact).abs() / exact;
+        eprintln!("measured: slender mode {n}: {:.4} Hz vs Euler–Bernoulli {exact:.4} Hz ({:.3} %)", f[n - 1], err * 100.0);
+        assert!(err < 5e-3, "mode {n}: {} vs {exact}", f[n - 1]);
+    }
+}
+
+#[test]
+fn thick_pinned_shaft_matches_timoshenko_and_converges() {
+    // L/d = 5: shear and rotary inertia lower the frequencies by 3–20 % against
+    // Euler–Bernoulli; the Timoshenko element must follow the Timoshenko closed form within
+    // 0.5 % with 20 elements, and the error must shrink as the mesh is refined.
+    let (l, d) = (0.5, 0.1);
+    let mut previous = [f64::INFINITY; 3];
+    for elements in [5, 10, 20, 40] {
+        let f = lateral_frequencies(&pinned_shaft(l, d, elements, "cowper"), 0.0);
+        for n in 1..=3 {
+            let exact = timoshenko(n, l, d);
+            let err = (f[n - 1] - exact).abs() / exact;
+            eprintln!(
+                "measured: thick, {elements} elements, mode {n}: {:.3} Hz vs Timoshenko {exact:.3} Hz ({:.4} %), Euler–Bernoulli {:.3}",
+                f[n - 1],
+                err * 100.0,
+                euler_bernoulli(n, l, d)
+            );
+            if elements >= 20 {
+                assert!(err < 5e-3, "{elements} elements, mode {n}: {} vs {exact}", f[n - 1]);
+            }
+            assert!(err <= previous[n - 1] * 1.0001 + 1e-9, "mesh refinement must not increase the error");
+            previous[n - 1] = err;
+        }
+        assert!(timoshenko(1, l, d) < 0.99 * euler_bernoulli(1, l, d), "the thick case must be shear-dominated");
+    }
+}
+
+/// A disk (m, I_d, I_p) on the middle node of a pinned, nearly massless, Euler–Bernoulli shaft.
+fn disk_rotor(speed_rpm: f64) -> String {
+    format!(
+        r#"
+[simulation]
+duration = "1 s"
+
+[[component]]
+type = "shaft"
+name = "rotor"
+material = {{ youngs_modulus = "208 GPa", poisson_ratio = 0.3, density = "1e-3 kg/m^3" }}
+shear = "none"
+speed = "{speed_rpm} rpm"
+segments = [{{ length = "0.4 m", outer_diameter = "20 mm", elements = 4 }}]
+disks = [{{ node = 2, mass = "2 kg", diametral_inertia = "0.01 kg m^2", polar_inertia = "0.02 kg m^2" }}]
+supports = [
+  {{ node = 0, fixed = ["u_x", "u_y", "u_z"] }},
+  {{ node = 4, fixed = ["u_y", "u_z"] }},
+]
+"#
+    )
+}
+
+#[test]
+fn gyroscopic_splitting_matches_the_two_plane_disk_model() {
+    // Reference: a disk at the middle of a massless pinned shaft has lateral stiffness
+    // k = 48EI/L³ and tilt stiffness k_θ = 12EI/L, decoupled by symmetry. Its tilt whirls
+    // solve I_d ω² ∓ I_p Ω ω − k_θ = 0 (forward +, backward −), the translation ω² = k/m is
+    // unaffected by speed (Genta, Dynamics of Rotating Systems, §5). Tolerance 0.1 %.
+    let (l, d): (f64, f64) = (0.4, 0.02);
+    let ei = E * PI * d.powi(4) / 64.0;
+    let (m, id, ip): (f64, f64, f64) = (2.0, 0.01, 0.02);
+    let (k, kt) = (48.0 * ei / l.powi(3), 12.0 * ei / l);
+    for rpm in [0.0, 3000.0, 10000.0] {
+        let w = rpm * PI / 30.0;
+        let mut model = common::load(&disk_rotor(rpm)).build().unwrap();
+        let r = modal(&mut model, w).unwrap();
+        let lat = (k / m).sqrt() / (2.0 * PI);
+        let fwd = (ip * w + ((ip * w).powi(2) + 4.0 * id * kt).sqrt()) / (2.0 * id) / (2.0 * PI);
+        let bwd = (-ip * w + ((ip * w).powi(2) + 4.0 * id * kt).sqrt()) / (2.0 * id) / (2.0 * PI);
+        let first4: Vec<_> = r.modes.iter().filter(|m| m.whirl != Whirl::Axial).take(4).collect();
+        let near = |f: f64| first4.iter().min_by(|a, b| (a.frequency_hz - f).abs().total_cmp(&(b.frequency_hz - f).abs())).unwrap();
+        for (what, f, whirl) in [("lateral", lat, None), ("forward tilt", fwd, Some(Whirl::Forward)), ("backward tilt", bwd, Some(Whirl::Backward))] {
+            let got = near(f);
+            let err = (got.frequency_hz - f).abs() / f;
+            eprintln!("measured: {rpm} rpm {what}: {:.5} Hz vs {f:.5} Hz ({:.2e}), whirl {:?}", got.frequency_hz, err, got.whirl);
+            assert!(err < 1e-3, "{rpm} rpm {what}: {} vs {f}", got.frequency_hz);
+            if rpm > 0.0
+                && let Some(w) = whirl
+            {
+                assert_eq!(got.whirl, w, "{rpm} rpm {what}");
+            }
+        }
+    }
+}
+
+#[test]
+fn table2_rotor_on_rigid_supports_first_bending_448_hz() {
+    // Reference: physics-notes §6, rigid (1e12 N/m) supports: 448.0 Hz; and the softer
+    // supports of the same table. Tolerance 0.5 %.
+    let base = std::fs::read_to_string(format!("{}/scenes/rotor-table2-rigid.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    for (k, expected) in [("1e12", 448.0), ("1e9", 442.0), ("3e8", 428.3), ("1e8", 392.5)] {
+        let text = base.replace("\"1e12 N/m\"", &format!("\"{k} N/m\""));
+        let f = lateral_frequencies(&text, 0.0);
+        let err = (f[0] - expected).abs() / expected;
+        eprintln!("measured: Table 2 rotor, supports {k} N/m: {:.2} Hz vs {expected} Hz ({:.3} %)", f[0], err * 100.0);
+        assert!(err < 5e-3, "supports {k}: {} vs {expected}", f[0]);
+    }
+}
+
+#[test]
+fn rig_rotor_first_critical_near_3309_rpm() {
+    // Reference: physics-notes §1.2: the 355 mm reading of the Table 1 rig, rigid pinned
+    // supports, 20 elements: 55.16 Hz = 3309 rpm (measured 3280). Tolerance 0.5 %.
+    let mut model = scene_file("rotor-rig-355.toml").build().unwrap();
+    let speeds: Vec<f64> = (0..=60).map(|i| 2000.0 + 50.0 * i as f64).collect();
+    let c = campbell(&mut model, &speeds, 6, &[1.0]).unwrap();
+    let first = c.criticals.first().expect("a critical speed").speed_rpm;
+    eprintln!("measured: rig first critical {first:.1} rpm (reference 3309 rpm, measured on the rig 3280)");
+    assert!((first - 3309.0).abs() / 3309.0 < 5e-3, "first critical {first} rpm");
+}
+
+#[test]
+fn unbalance_response_peaks_at_the_critical_with_the_damping_ratio_amplitude() {
+    // Reference: near a well-separated mode with modal damping ζ, the peak unbalance response
+    // is ≈ (m e / m_modal)/(2ζ) — physics-notes §1.2's estimate of ≈ 350 µm for the rig with
+    // ζ = 0.04. The frequency response must peak at the Campbell critical (within one 10 rpm
+    // speed step) and the peak lie within 15 % of the estimate (the modal mass of a
+    // distributed shaft is only approximately m_disk + 17/35 m_shaft).
+    let mut model = scene_file("rotor-rig-355.toml").build().unwrap();
+    let speeds: Vec<f64> = (0..=200).map(|i| 2500.0 + 10.0 * i as f64).collect();
+    let r = unbalance_response(&mut model, 10, &speeds).unwrap();
+    let (imax, amp) = r.y.iter().enumerate().map(|(i, c)| (i, c.norm())).fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+    let peak_rpm = speeds[imax];
+    let m_shaft = 7950.0 * PI / 4.0 * 0.01f64.powi(2) * 0.355;
+    let estimate = 26.1e-6 / (0.8158 + 17.0 / 35.0 * m_shaft) / (2.0 * 0.04);
+    eprintln!("measured: rig unbalance peak {:.1} µm at {peak_rpm} rpm (estimate {:.1} µm)", amp * 1e6, estimate * 1e6);
+    assert!((peak_rpm - 3309.0).abs() <= 20.0, "peak at {peak_rpm} rpm");
+    assert!((amp - estimate).abs() / estimate < 0.15, "peak {amp} vs {estimate}");
+    // isotropic rotor: circular orbit, z lags y by 90°
+    let (y, z) = (r.y[imax], r.z[imax]);
+    assert!((y.norm() - z.norm()).abs() < 1e-9 * y.norm());
+    assert!(((z / y).arg() + PI / 2.0).abs() < 1e-6, "phase of z against y: {}", (z / y).arg());
+}
+
+#[test]
+fn unbalance_response_matches_time_integration() {
+    // Reference: the same scene integrated in time with `raceway run` (DOPRI5): the steady
+    // amplitude at 3000 rpm after the transient must equal the frequency-domain response.
+    // Tolerance 0.5 %.
+    let text = std::fs::read_to_string(format!("{}/scenes/rotor-rig-355.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    // 4 elements instead of 20: the same physics at a time step the explicit integrator can
+    // afford (the finest mesh's highest modes would need microsecond steps).
+    let text = text
+        .replace("duration = \"0.5 s\"", "duration = \"1.2 s\"\nrtol = 1e-8")
+        .replace("elements = 20", "elements = 4")
+        .replace("node = 20", "node = 4")
+        .replace("rotor.n10", "rotor.n2");
+    let s = common::load(&text);
+    let mut model = s.build().unwrap();
+    let freq = unbalance_response(&mut model, 2, &[3000.0]).unwrap();
+    let n10_uy = model.structure.layout.names.iter().position(|n| n == "rotor.n2.u_y").unwrap();
+    let (mut t, mut y) = (Vec::new(), Vec::new());
+    common::integrate(&s, 1.0 / 5000.0, |ts, st, _| {
+        if ts >= 1.0 {
+            t.push(ts);
+            y.push(st[n10_uy]);
+        }
+    });
+    let w = 3000.0 * PI / 30.0;
+    let (a, b, _) = common::fit_harmonic(&t, &y, w);
+    let amp_time = a.hypot(b);
+    let amp_freq = freq.y[0].norm();
+    eprintln!("measured: rig at 3000 rpm: time domain {:.3} µm, frequency domain {:.3} µm", amp_time * 1e6, amp_freq * 1e6);
+    assert!((amp_time - amp_freq).abs() / amp_freq < 5e-3);
+    // phase: y = Re(X e^{iΩt}) = Re X cos − Im X sin
+    let x_time = nalgebra::Complex::new(a, -b);
+    assert!((x_time - freq.y[0]).norm() / amp_freq < 1e-2, "{x_time} vs {}", freq.y[0]);
+}
+
+#[test]
+fn static_deflection_under_gravity_matches_the_beam_formula() {
+    // Reference: a pinned–pinned uniform beam under its own weight sags 5 q L⁴ / (384 E I) at
+    // mid-span (Euler–Bernoulli; shear adds (q L²/8)/(κ G A), included here). Tolerance 0.5 %.
+    let (l, d) = (1.0, 0.02);
+    let text = pinned_shaft(l, d, 20, "cowper") + "\n[[element]]\ntype = \"gravity\"\n";
+    let mut model = common::load(&text).build().unwrap();
+    let r = static_deflection(&mut model, 0.0).unwrap();
+    let (a, i) = (PI * d * d / 4.0, PI * d.powi(4) / 64.0);
+    let q = RHO * a * 9.80665;
+    let kappa = 6.0 * (1.0 + NU) / (7.0 + 6.0 * NU);
+    let g = E / (2.0 * (1.0 + NU));
+    let exact = -(5.0 * q * l.powi(4) / (384.0 * E * i) + q * l * l / 8.0 / (kappa * g * a));
+    let mid = r.displacement[10][2];
+    eprintln!("measured: mid-span sag {mid:.6e} m vs {exact:.6e} m");
+    assert!((mid - exact).abs() / exact.abs() < 5e-3);
+    assert!(r.displacement[10][1].abs() < 1e-15, "no sag sideways");
+}
