@@ -9,3 +9,4 @@ pub use raceway_core as core;
 pub use raceway_tribology as tribology;
 
 pub mod cli;
+pub mod plot;

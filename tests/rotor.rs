@@ -16,7 +16,8 @@ fn scene_file(name: &str) -> LoadedScene {
 fn lateral_frequencies(text: &str, speed_rpm: f64) -> Vec<f64> {
     let mut model = common::load(text).build().unwrap();
     let r = modal(&mut model, speed_rpm * PI / 30.0).unwrap();
-    let mut f: Vec<f64> = r.modes.iter().filter(|m| m.whirl != Whirl::Axial).map(|m| m.frequency_hz).collect();
+    let mut f: Vec<f64> =
+        r.modes.iter().filter(|m| m.whirl != Whirl::Axial).map(|m| m.frequency_hz).collect();
     f.dedup_by(|a, b| (*a - *b).abs() < 1e-6 * b.abs());
     f
 }
@@ -77,7 +78,11 @@ fn slender_pinned_shaft_matches_euler_bernoulli() {
     for n in 1..=3 {
         let exact = euler_bernoulli(n, l, d);
         let err = (f[n - 1] - exact).abs() / exact;
-        eprintln!("measured: slender mode {n}: {:.4} Hz vs Euler–Bernoulli {exact:.4} Hz ({:.3} %)", f[n - 1], err * 100.0);
+        eprintln!(
+            "measured: slender mode {n}: {:.4} Hz vs Euler–Bernoulli {exact:.4} Hz ({:.3} %)",
+            f[n - 1],
+            err * 100.0
+        );
         assert!(err < 5e-3, "mode {n}: {} vs {exact}", f[n - 1]);
     }
 }
@@ -106,7 +111,10 @@ fn thick_pinned_shaft_matches_timoshenko_and_converges() {
             assert!(err <= previous[n - 1] * 1.0001 + 1e-9, "mesh refinement must not increase the error");
             previous[n - 1] = err;
         }
-        assert!(timoshenko(1, l, d) < 0.99 * euler_bernoulli(1, l, d), "the thick case must be shear-dominated");
+        assert!(
+            timoshenko(1, l, d) < 0.99 * euler_bernoulli(1, l, d),
+            "the thick case must be shear-dominated"
+        );
     }
 }
 
@@ -151,11 +159,23 @@ fn gyroscopic_splitting_matches_the_two_plane_disk_model() {
         let fwd = (ip * w + ((ip * w).powi(2) + 4.0 * id * kt).sqrt()) / (2.0 * id) / (2.0 * PI);
         let bwd = (-ip * w + ((ip * w).powi(2) + 4.0 * id * kt).sqrt()) / (2.0 * id) / (2.0 * PI);
         let first4: Vec<_> = r.modes.iter().filter(|m| m.whirl != Whirl::Axial).take(4).collect();
-        let near = |f: f64| first4.iter().min_by(|a, b| (a.frequency_hz - f).abs().total_cmp(&(b.frequency_hz - f).abs())).unwrap();
-        for (what, f, whirl) in [("lateral", lat, None), ("forward tilt", fwd, Some(Whirl::Forward)), ("backward tilt", bwd, Some(Whirl::Backward))] {
+        let near = |f: f64| {
+            first4
+                .iter()
+                .min_by(|a, b| (a.frequency_hz - f).abs().total_cmp(&(b.frequency_hz - f).abs()))
+                .unwrap()
+        };
+        for (what, f, whirl) in [
+            ("lateral", lat, None),
+            ("forward tilt", fwd, Some(Whirl::Forward)),
+            ("backward tilt", bwd, Some(Whirl::Backward)),
+        ] {
             let got = near(f);
             let err = (got.frequency_hz - f).abs() / f;
-            eprintln!("measured: {rpm} rpm {what}: {:.5} Hz vs {f:.5} Hz ({:.2e}), whirl {:?}", got.frequency_hz, err, got.whirl);
+            eprintln!(
+                "measured: {rpm} rpm {what}: {:.5} Hz vs {f:.5} Hz ({:.2e}), whirl {:?}",
+                got.frequency_hz, err, got.whirl
+            );
             assert!(err < 1e-3, "{rpm} rpm {what}: {} vs {f}", got.frequency_hz);
             if rpm > 0.0
                 && let Some(w) = whirl
@@ -170,12 +190,18 @@ fn gyroscopic_splitting_matches_the_two_plane_disk_model() {
 fn table2_rotor_on_rigid_supports_first_bending_448_hz() {
     // Reference: physics-notes §6, rigid (1e12 N/m) supports: 448.0 Hz; and the softer
     // supports of the same table. Tolerance 0.5 %.
-    let base = std::fs::read_to_string(format!("{}/scenes/rotor-table2-rigid.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let base =
+        std::fs::read_to_string(format!("{}/scenes/rotor-table2-rigid.toml", env!("CARGO_MANIFEST_DIR")))
+            .unwrap();
     for (k, expected) in [("1e12", 448.0), ("1e9", 442.0), ("3e8", 428.3), ("1e8", 392.5)] {
         let text = base.replace("\"1e12 N/m\"", &format!("\"{k} N/m\""));
         let f = lateral_frequencies(&text, 0.0);
         let err = (f[0] - expected).abs() / expected;
-        eprintln!("measured: Table 2 rotor, supports {k} N/m: {:.2} Hz vs {expected} Hz ({:.3} %)", f[0], err * 100.0);
+        eprintln!(
+            "measured: Table 2 rotor, supports {k} N/m: {:.2} Hz vs {expected} Hz ({:.3} %)",
+            f[0],
+            err * 100.0
+        );
         assert!(err < 5e-3, "supports {k}: {} vs {expected}", f[0]);
     }
 }
@@ -202,11 +228,19 @@ fn unbalance_response_peaks_at_the_critical_with_the_damping_ratio_amplitude() {
     let mut model = scene_file("rotor-rig-355.toml").build().unwrap();
     let speeds: Vec<f64> = (0..=200).map(|i| 2500.0 + 10.0 * i as f64).collect();
     let r = unbalance_response(&mut model, 10, &speeds).unwrap();
-    let (imax, amp) = r.y.iter().enumerate().map(|(i, c)| (i, c.norm())).fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+    let (imax, amp) =
+        r.y.iter()
+            .enumerate()
+            .map(|(i, c)| (i, c.norm()))
+            .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
     let peak_rpm = speeds[imax];
     let m_shaft = 7950.0 * PI / 4.0 * 0.01f64.powi(2) * 0.355;
     let estimate = 26.1e-6 / (0.8158 + 17.0 / 35.0 * m_shaft) / (2.0 * 0.04);
-    eprintln!("measured: rig unbalance peak {:.1} µm at {peak_rpm} rpm (estimate {:.1} µm)", amp * 1e6, estimate * 1e6);
+    eprintln!(
+        "measured: rig unbalance peak {:.1} µm at {peak_rpm} rpm (estimate {:.1} µm)",
+        amp * 1e6,
+        estimate * 1e6
+    );
     assert!((peak_rpm - 3309.0).abs() <= 20.0, "peak at {peak_rpm} rpm");
     assert!((amp - estimate).abs() / estimate < 0.15, "peak {amp} vs {estimate}");
     // isotropic rotor: circular orbit, z lags y by 90°
@@ -220,7 +254,8 @@ fn unbalance_response_matches_time_integration() {
     // Reference: the same scene integrated in time with `raceway run` (DOPRI5): the steady
     // amplitude at 3000 rpm after the transient must equal the frequency-domain response.
     // Tolerance 0.5 %.
-    let text = std::fs::read_to_string(format!("{}/scenes/rotor-rig-355.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let text =
+        std::fs::read_to_string(format!("{}/scenes/rotor-rig-355.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
     // 4 elements instead of 20: the same physics at a time step the explicit integrator can
     // afford (the finest mesh's highest modes would need microsecond steps).
     let text = text
@@ -243,7 +278,11 @@ fn unbalance_response_matches_time_integration() {
     let (a, b, _) = common::fit_harmonic(&t, &y, w);
     let amp_time = a.hypot(b);
     let amp_freq = freq.y[0].norm();
-    eprintln!("measured: rig at 3000 rpm: time domain {:.3} µm, frequency domain {:.3} µm", amp_time * 1e6, amp_freq * 1e6);
+    eprintln!(
+        "measured: rig at 3000 rpm: time domain {:.3} µm, frequency domain {:.3} µm",
+        amp_time * 1e6,
+        amp_freq * 1e6
+    );
     assert!((amp_time - amp_freq).abs() / amp_freq < 5e-3);
     // phase: y = Re(X e^{iΩt}) = Re X cos − Im X sin
     let x_time = nalgebra::Complex::new(a, -b);
@@ -267,4 +306,136 @@ fn static_deflection_under_gravity_matches_the_beam_formula() {
     eprintln!("measured: mid-span sag {mid:.6e} m vs {exact:.6e} m");
     assert!((mid - exact).abs() / exact.abs() < 5e-3);
     assert!(r.displacement[10][1].abs() < 1e-15, "no sag sideways");
+}
+
+#[test]
+fn axial_force_changes_bending_frequencies_as_the_beam_formula() {
+    // Reference: an Euler–Bernoulli pinned–pinned beam under axial force P (tension
+    // positive): ω_n² = ω_n0² (1 + P L² / (n² π² E I)) (Timoshenko & Young, Vibration Problems in
+    // Engineering, §5.9). Compression of 30 % of the Euler load, and tension. Tolerance 0.5 %.
+    let (l, d): (f64, f64) = (1.0, 0.02);
+    let ei = E * PI * d.powi(4) / 64.0;
+    let euler_load = PI * PI * ei / (l * l);
+    for p in [-0.3 * euler_load, 0.5 * euler_load] {
+        let text = pinned_shaft(l, d, 20, "none")
+            .replace("shear = \"none\"", &format!("shear = \"none\"\naxial_force = \"{p} N\""));
+        let f = lateral_frequencies(&text, 0.0);
+        for n in 1..=2 {
+            let f0 = lateral_frequencies(&pinned_shaft(l, d, 20, "none"), 0.0)[n - 1];
+            let expected = f0 * (1.0 + p * l * l / ((n * n) as f64 * PI * PI * ei)).sqrt();
+            let err = (f[n - 1] - expected).abs() / expected;
+            eprintln!(
+                "measured: axial force {p:.1} N, mode {n}: {:.4} Hz vs {expected:.4} Hz ({:.3} %)",
+                f[n - 1],
+                err * 100.0
+            );
+            assert!(err < 5e-3);
+        }
+    }
+}
+
+/// One node (m, I_d) on a linear bearing with cross-coupled stiffness q = k_yz = −k_zy.
+fn cross_coupled_node(k: f64, q: f64) -> String {
+    format!(
+        r#"
+[simulation]
+duration = "1 s"
+
+[[component]]
+type = "linear_flexible_body"
+name = "rotor"
+matrices_in = "SI"
+nodes = [{{ name = "n0", position = ["0 m", "0 m", "0 m"] }}]
+mass = [[2, 0, 0, 0, 0], [0, 2, 0, 0, 0], [0, 0, 2, 0, 0], [0, 0, 0, 0.01, 0], [0, 0, 0, 0, 0.01]]
+stiffness = [[0, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, 0]]
+speed = "3000 rpm"
+
+[[element]]
+type = "linear_bearing"
+body = "rotor.n0"
+stiffness = {{ xx = "1e7 N/m", yy = "{k} N/m", zz = "{k} N/m", yz = "{q} N/m", zy = "{mq} N/m", tilt = "1e5 N m/rad" }}
+"#,
+        mq = -q
+    )
+}
+
+#[test]
+fn cross_coupled_bearing_stiffness_destabilises_forward_whirl() {
+    // Reference: m ü + [[k, q], [−q, k]] u = 0 has λ² = −(k ± i q)/m: one whirl gains damping,
+    // the other (forward, for q > 0 with this sign) loses it: λ = ±i √((k ∓ i q)/m). The
+    // classic cross-coupling instability (Childs, Turbomachinery Rotordynamics, §3). Tolerance
+    // 1e-6 on the eigenvalues.
+    let (m, k, q) = (2.0, 1e6, 1e5);
+    let mut model = common::load(&cross_coupled_node(k, q)).build().unwrap();
+    let r = modal(&mut model, 3000.0 * PI / 30.0).unwrap();
+    let lateral: Vec<_> = r
+        .modes
+        .iter()
+        .filter(|md| md.whirl == Whirl::Forward || md.whirl == Whirl::Backward)
+        .take(2)
+        .collect();
+    let mut expected = Vec::new();
+    for s in [1.0, -1.0] {
+        let lam = nalgebra::Complex::new(0.0, 1.0) * (nalgebra::Complex::new(k, s * q) / m).sqrt();
+        let lam = if lam.im < 0.0 { -lam } else { lam };
+        expected.push(lam);
+    }
+    for md in &lateral {
+        let best =
+            expected.iter().map(|e| (md.eigenvalue - e).norm() / e.norm()).fold(f64::INFINITY, f64::min);
+        eprintln!(
+            "measured: cross-coupled mode {:.4} Hz ζ = {:.5} {:?}: eigenvalue error {best:.2e}",
+            md.frequency_hz, md.damping_ratio, md.whirl
+        );
+        assert!(best < 1e-6, "{:?}", md.eigenvalue);
+    }
+    let unstable: Vec<_> = lateral.iter().filter(|md| md.damping_ratio < 0.0).collect();
+    assert_eq!(unstable.len(), 1, "exactly one whirl is destabilised");
+    assert_eq!(unstable[0].whirl, Whirl::Forward);
+}
+
+#[test]
+fn modal_and_rayleigh_damping_give_the_asked_ratios() {
+    // Reference: modal damping ζ_i imposed on the undamped modes is what the modal analysis
+    // must report at standstill; Rayleigh damping gives ζ = α/(2ω) + βω/2. Tolerance 1e-4.
+    let mut model = scene_file("rotor-rig-355.toml").build().unwrap();
+    let r = modal(&mut model, 0.0).unwrap();
+    for md in r.modes.iter().take(6) {
+        assert!((md.damping_ratio - 0.04).abs() < 1e-4, "{} Hz: ζ = {}", md.frequency_hz, md.damping_ratio);
+    }
+    let text = pinned_shaft(1.0, 0.02, 20, "cowper") + "";
+    let text = text.replace(
+        "shear = \"cowper\"",
+        "shear = \"cowper\"\ndamping = { mass_proportional = \"2 Hz\", stiffness_proportional = \"1e-5 s\" }",
+    );
+    let mut model = common::load(&text).build().unwrap();
+    let r = modal(&mut model, 0.0).unwrap();
+    for md in r.modes.iter().filter(|m| m.whirl != Whirl::Axial).take(4) {
+        let w = md.eigenvalue.norm();
+        let expected = 2.0 / (2.0 * w) + 1e-5 * w / 2.0;
+        assert!(
+            (md.damping_ratio - expected).abs() < 1e-4,
+            "{} Hz: ζ = {} vs {expected}",
+            md.frequency_hz,
+            md.damping_ratio
+        );
+    }
+}
+
+#[test]
+fn speed_dependent_bearing_table_is_interpolated() {
+    // A support whose stiffness rises linearly from 1e6 N/m at 0 rpm to 4e6 N/m at 6000 rpm:
+    // at 3000 rpm the one-node lateral frequency is √(2.5e6/m)/2π.
+    let table = "table = [\n  { speed = \"0 rpm\", stiffness = { xx = \"1e7 N/m\", yy = \"1e6 N/m\", zz = \"1e6 N/m\", tilt = \"1e5 N m/rad\" } },\n  { speed = \"6000 rpm\", stiffness = { xx = \"1e7 N/m\", yy = \"4e6 N/m\", zz = \"4e6 N/m\", tilt = \"1e5 N m/rad\" } },\n]";
+    let text: String = cross_coupled_node(1e6, 0.0)
+        .lines()
+        .map(|l| if l.starts_with("stiffness = { xx") { table.to_string() } else { l.to_string() })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(text.contains("table = ["), "test bug: the replacement did not apply");
+    let mut model = common::load(&text).build().unwrap();
+    let r = modal(&mut model, 3000.0 * PI / 30.0).unwrap();
+    let expected = (2.5e6f64 / 2.0).sqrt() / (2.0 * PI);
+    let f = r.modes.iter().find(|m| m.whirl != Whirl::Axial).unwrap().frequency_hz;
+    assert!((f - expected).abs() / expected < 1e-6, "{f} vs {expected}");
 }

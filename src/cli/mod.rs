@@ -1,4 +1,7 @@
-//! Command-line interface: `raceway run SCENE --out DIR [--duration T] [--set k=v]...`.
+//! Command-line interface: `raceway run`, and the rotordynamic analyses `modal`, `campbell`,
+//! `unbalance`, `static`, plus `info`.
+
+pub mod analyses;
 
 use anyhow::{Context as _, Result, bail};
 use clap::{Parser, Subcommand};
@@ -53,6 +56,100 @@ enum Command {
         /// No progress bar.
         #[arg(long, short)]
         quiet: bool,
+    },
+    /// Modal analysis at one speed: damped natural frequencies, damping ratios, whirl, shapes.
+    ///
+    /// Linearises the scene (every flexible body and force element) about its static
+    /// equilibrium at the speed. With --json prints
+    /// {"speed_rpm": f, "modes": [{"frequency_hz": f, "damping_ratio": f, "whirl": "forward|backward|axial|mixed"}]}.
+    /// With --out also writes modes.json, mode_shapes.csv and mode_shapes.png.
+    Modal {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Spin speed, e.g. 5400rpm.
+        #[arg(long)]
+        speed: String,
+        /// Number of modes to report.
+        #[arg(long, default_value_t = 8)]
+        modes: usize,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Also write files here.
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+        /// Override a scene value (see `run --help`).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// Campbell diagram over a speed range, with critical speeds.
+    ///
+    /// Writes DIR/campbell.csv (per speed: frequency, damping ratio and whirl of each mode),
+    /// DIR/campbell.png and DIR/criticals.json = {"critical_speeds_rpm": [...], ...} (crossings
+    /// of forward-whirl modes with each order line f = k·Ω/2π).
+    Campbell {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Speeds START:STOP:STEP with a unit, e.g. 0:10000:100rpm.
+        #[arg(long)]
+        speeds: String,
+        /// Output directory.
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Number of modes to track.
+        #[arg(long, default_value_t = 8)]
+        modes: usize,
+        /// Excitation orders for critical speeds, e.g. 1,2.
+        #[arg(long, value_delimiter = ',', default_value = "1")]
+        orders: Vec<f64>,
+        /// Override a scene value.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// Steady unbalance response against speed (frequency domain).
+    ///
+    /// Uses the scene's unbalance elements as the excitation. Writes DIR/response.csv (speed,
+    /// amplitude and phase of u_y and u_z) and DIR/response.png.
+    Unbalance {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Speeds START:STOP:STEP with a unit, e.g. 2000:10000:50rpm.
+        #[arg(long)]
+        speeds: String,
+        /// Node: an index into the model's nodes (see `raceway info`) or a name like rotor.n6.
+        #[arg(long)]
+        node: String,
+        /// Output directory.
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Override a scene value.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// Static deflection under gravity and constant loads.
+    Static {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Spin speed (matters for speed-dependent supports).
+        #[arg(long, default_value = "0 rpm")]
+        speed: String,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Also write static.csv and static.png here.
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+        /// Override a scene value.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// List a scene's bodies, nodes (with positions), elements and channels.
+    Info {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Override a scene value.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
     },
 }
 
@@ -131,6 +228,19 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let r = match cli.command {
         Command::Run { scene, out, duration, set, quiet } => run(scene, out, duration, set, quiet),
+        Command::Modal { scene, speed, modes, json, out, set } => {
+            analyses::modal(&scene, &speed, modes, json, out.as_deref(), &set).map(|_| ExitCode::SUCCESS)
+        }
+        Command::Campbell { scene, speeds, out, modes, orders, set } => {
+            analyses::campbell(&scene, &speeds, modes, &orders, &out, &set).map(|_| ExitCode::SUCCESS)
+        }
+        Command::Unbalance { scene, speeds, node, out, set } => {
+            analyses::unbalance(&scene, &speeds, &node, &out, &set).map(|_| ExitCode::SUCCESS)
+        }
+        Command::Static { scene, speed, json, out, set } => {
+            analyses::statics(&scene, &speed, json, out.as_deref(), &set).map(|_| ExitCode::SUCCESS)
+        }
+        Command::Info { scene, set } => analyses::info(&scene, &set).map(|_| ExitCode::SUCCESS),
     };
     match r {
         Ok(code) => code,

@@ -42,7 +42,12 @@ pub struct CampbellResult {
 }
 
 /// Run modal analyses at each speed (rpm) and find crossings with `orders`.
-pub fn campbell(model: &mut Model, speeds_rpm: &[f64], modes: usize, orders: &[f64]) -> Result<CampbellResult, AnalysisError> {
+pub fn campbell(
+    model: &mut Model,
+    speeds_rpm: &[f64],
+    modes: usize,
+    orders: &[f64],
+) -> Result<CampbellResult, AnalysisError> {
     let mut points = Vec::with_capacity(speeds_rpm.len());
     for &rpm in speeds_rpm {
         points.push(modal(model, rpm * PI / 30.0)?);
@@ -55,10 +60,10 @@ pub fn campbell(model: &mut Model, speeds_rpm: &[f64], modes: usize, orders: &[f
                 let (Some(a), Some(b)) = (w[0].modes.get(m), w[1].modes.get(m)) else { continue };
                 let ga = a.frequency_hz - order * w[0].speed_rpm / 60.0;
                 let gb = b.frequency_hz - order * w[1].speed_rpm / 60.0;
-                if ga == 0.0 || ga.signum() == gb.signum() {
-                    if gb != 0.0 || ga == 0.0 {
-                        continue;
-                    }
+                // a crossing: a sign change, or the line touched exactly at the later speed
+                let crosses = ga != 0.0 && (gb == 0.0 || ga.signum() != gb.signum());
+                if !crosses {
+                    continue;
                 }
                 let s = ga / (ga - gb);
                 let rpm = w[0].speed_rpm + s * (w[1].speed_rpm - w[0].speed_rpm);
@@ -71,7 +76,9 @@ pub fn campbell(model: &mut Model, speeds_rpm: &[f64], modes: usize, orders: &[f
                 };
                 match c.whirl {
                     Whirl::Backward => backward.push(c),
-                    Whirl::Mixed if a.whirl == Whirl::Backward || b.whirl == Whirl::Backward => backward.push(c),
+                    Whirl::Mixed if a.whirl == Whirl::Backward || b.whirl == Whirl::Backward => {
+                        backward.push(c)
+                    }
                     _ => criticals.push(c),
                 }
             }
@@ -79,7 +86,14 @@ pub fn campbell(model: &mut Model, speeds_rpm: &[f64], modes: usize, orders: &[f
     }
     criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     backward.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
-    Ok(CampbellResult { speeds_rpm: speeds_rpm.to_vec(), points, modes, orders: orders.to_vec(), criticals, backward })
+    Ok(CampbellResult {
+        speeds_rpm: speeds_rpm.to_vec(),
+        points,
+        modes,
+        orders: orders.to_vec(),
+        criticals,
+        backward,
+    })
 }
 
 impl CampbellResult {
@@ -94,7 +108,12 @@ impl CampbellResult {
             s.push_str(&format!("{}", p.speed_rpm));
             for m in 0..self.modes {
                 match p.modes.get(m) {
-                    Some(md) => s.push_str(&format!(",{},{},{}", md.frequency_hz, md.damping_ratio, md.whirl.as_str())),
+                    Some(md) => s.push_str(&format!(
+                        ",{},{},{}",
+                        md.frequency_hz,
+                        md.damping_ratio,
+                        md.whirl.as_str()
+                    )),
                     None => s.push_str(",,,"),
                 }
             }

@@ -6,10 +6,11 @@
 //!
 //!   M q̈ + C_eff q̇ + K_eff q = F̂ e^{iΩt},   K_eff = −∂f/∂q,  C_eff = −∂f/∂q̇ (C + ΩG + elements),
 //!
-//! with the Jacobians by central differences of the model's own force evaluation
-//! (`Model::generalized_forces`). That includes every element — linear bearings now, ball
-//! bearings at their operating point later — with no special code, is exact up to rounding for
-//! linear elements, and keeps M⁻¹ out of K_eff and C_eff.
+//! where the bodies' own linear terms (K, C + ΩG, attached gyroscopics) are taken as they are
+//! and the force elements' contributions by central differences of their loads
+//! (`Model::element_forces`). That includes every element — linear bearings now, ball bearings
+//! at their operating point later — with no special code, is exact up to rounding for linear
+//! elements, and keeps M⁻¹ out of K_eff and C_eff.
 
 use crate::body::NODE_DOFS;
 use crate::math::{DMatrix, DVector};
@@ -72,14 +73,22 @@ pub fn free_dofs(model: &Model) -> Result<Vec<Dof>, AnalysisError> {
         )));
     }
     if s.flex.is_empty() {
-        return Err(AnalysisError::Unsupported("the scene has no flexible body (no `shaft` or `linear_flexible_body`)".into()));
+        return Err(AnalysisError::Unsupported(
+            "the scene has no flexible body (no `shaft` or `linear_flexible_body`)".into(),
+        ));
     }
     let mut dofs = Vec::new();
     for (fi, f) in s.flex.iter().enumerate() {
         let o = s.layout.flex_offset[fi];
         let n = f.dofs();
         for i in f.free_dofs() {
-            dofs.push(Dof { flex: fi, node: i / NODE_DOFS, component: i % NODE_DOFS, state: o + i, state_rate: o + n + i });
+            dofs.push(Dof {
+                flex: fi,
+                node: i / NODE_DOFS,
+                component: i % NODE_DOFS,
+                state: o + i,
+                state_rate: o + n + i,
+            });
         }
     }
     Ok(dofs)
@@ -90,24 +99,69 @@ fn step(v: f64) -> f64 {
     1e-8 * v.abs().max(1e-3)
 }
 
-/// Generalised forces on the free DOFs.
+/// Element forces on the free DOFs.
 fn forces(model: &mut Model, t: f64, y: &[f64], dofs: &[Dof], out: &mut DVector<f64>) {
-    let f = model.generalized_forces(t, y);
+    let f = model.element_forces(t, y);
     for (k, d) in dofs.iter().enumerate() {
-        let n = d.node * NODE_DOFS + d.component;
-        out[k] = f[d.flex][n];
+        out[k] = f[d.flex][d.node * NODE_DOFS + d.component];
     }
 }
 
-/// K_eff = −∂f/∂q and C_eff = −∂f/∂q̇ at (t, y) by central differences.
-fn jacobians(model: &mut Model, t: f64, y: &[f64], dofs: &[Dof]) -> (DMatrix<f64>, DMatrix<f64>) {
+/// The bodies' internal (K, C_int) on the free DOFs.
+fn internal(model: &mut Model, t: f64, dofs: &[Dof]) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = dofs.len();
+    let mats: Vec<_> = (0..model.structure.flex.len()).map(|i| model.internal_matrices(t, i)).collect();
+    let pick = |which: usize| {
+        DMatrix::from_fn(n, n, |i, j| {
+            let (a, b) = (&dofs[i], &dofs[j]);
+            if a.flex != b.flex {
+                return 0.0;
+            }
+            let m = if which == 0 { &mats[a.flex].0 } else { &mats[a.flex].1 };
+            m[(a.node * NODE_DOFS + a.component, b.node * NODE_DOFS + b.component)]
+        })
+    };
+    (pick(0), pick(1))
+}
+
+/// Total generalised force on the free DOFs: element forces − K q − C_int q̇.
+fn residual(
+    model: &mut Model,
+    t: f64,
+    y: &[f64],
+    dofs: &[Dof],
+    k: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+) -> DVector<f64> {
+    let n = dofs.len();
+    let mut f = DVector::zeros(n);
+    forces(model, t, y, dofs, &mut f);
+    let q = DVector::from_fn(n, |i, _| y[dofs[i].state]);
+    let v = DVector::from_fn(n, |i, _| y[dofs[i].state_rate]);
+    f - k * q - c * v
+}
+
+/// The element part of K_eff (−∂f_el/∂q), and of C_eff (−∂f_el/∂q̇) when `rates`.
+fn element_jacobians(
+    model: &mut Model,
+    t: f64,
+    y: &[f64],
+    dofs: &[Dof],
+    rates: bool,
+) -> (DMatrix<f64>, DMatrix<f64>) {
     let n = dofs.len();
     let mut k = DMatrix::zeros(n, n);
     let mut c = DMatrix::zeros(n, n);
     let mut yp = y.to_vec();
     let (mut fp, mut fm) = (DVector::zeros(n), DVector::zeros(n));
     for (j, dof) in dofs.iter().enumerate() {
-        for (idx, target) in [(dof.state, &mut k), (dof.state_rate, &mut c)] {
+        let columns: &mut [(usize, &mut DMatrix<f64>)] = if rates {
+            &mut [(dof.state, &mut k), (dof.state_rate, &mut c)]
+        } else {
+            &mut [(dof.state, &mut k)]
+        };
+        for (idx, target) in columns.iter_mut() {
+            let idx = *idx;
             let h = step(y[idx]);
             yp[idx] = y[idx] + h;
             forces(model, t, &yp, dofs, &mut fp);
@@ -128,7 +182,8 @@ fn free_mass(model: &Model, dofs: &[Dof]) -> DMatrix<f64> {
         if a.flex != b.flex {
             return 0.0;
         }
-        model.structure.flex[a.flex].mass[(a.node * NODE_DOFS + a.component, b.node * NODE_DOFS + b.component)]
+        model.structure.flex[a.flex].mass
+            [(a.node * NODE_DOFS + a.component, b.node * NODE_DOFS + b.component)]
     })
 }
 
@@ -141,23 +196,23 @@ pub fn static_equilibrium(model: &mut Model, omega: f64) -> Result<Vec<f64>, Ana
     for d in &dofs {
         y[d.state_rate] = 0.0;
     }
-    let n = dofs.len();
-    let mut f = DVector::zeros(n);
+    let (k_int, c_int) = internal(model, 0.0, &dofs);
     let mut result = Err(AnalysisError::NoEquilibrium("Newton did not converge in 50 iterations".into()));
+    let mut f = residual(model, 0.0, &y, &dofs, &k_int, &c_int);
+    let force_scale = f.amax().max(1e-300);
     for _ in 0..50 {
-        forces(model, 0.0, &y, &dofs, &mut f);
-        let (k, _) = jacobians(model, 0.0, &y, &dofs);
-        let Some(dq) = k.lu().solve(&f) else {
+        let (k_el, _) = element_jacobians(model, 0.0, &y, &dofs, false);
+        let Some(dq) = (&k_int + k_el).lu().solve(&f) else {
             result = Err(AnalysisError::Singular(
                 "the stiffness is singular: the rotor has a free rigid-body motion (add supports, an axial one too)".into(),
             ));
             break;
         };
-        let scale = dofs.iter().map(|d| y[d.state].abs()).fold(1e-9, f64::max);
         for (k, d) in dofs.iter().enumerate() {
             y[d.state] += dq[k];
         }
-        if dq.amax() <= 1e-12 * scale.max(1e-6) {
+        f = residual(model, 0.0, &y, &dofs, &k_int, &c_int);
+        if f.amax() <= 1e-10 * force_scale || f.amax() == 0.0 {
             result = Ok(());
             break;
         }
@@ -171,8 +226,10 @@ pub fn linearize(model: &mut Model, omega: f64) -> Result<Linearization, Analysi
     let y = static_equilibrium(model, omega)?;
     let dofs = free_dofs(model)?;
     model.set_element_filter(ElementFilter::NoExcitations);
-    let (stiffness, damping) = jacobians(model, 0.0, &y, &dofs);
+    let (k_el, c_el) = element_jacobians(model, 0.0, &y, &dofs, true);
     model.set_element_filter(ElementFilter::All);
+    let (k_int, c_int) = internal(model, 0.0, &dofs);
+    let (stiffness, damping) = (k_int + k_el, c_int + c_el);
     let mass = free_mass(model, &dofs);
     Ok(Linearization { speed: omega, dofs, state: y, mass, stiffness, damping })
 }
@@ -181,7 +238,8 @@ pub fn linearize(model: &mut Model, omega: f64) -> Result<Linearization, Analysi
 /// excitation is Re(F̂ e^{iΩt}): F̂ = F(0) − i·F(π/(2Ω)).
 pub fn harmonic_excitation(model: &mut Model, lin: &Linearization) -> DVector<nalgebra::Complex<f64>> {
     let n = lin.dofs.len();
-    let (mut f0, mut f1, mut base0, mut base1) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
+    let (mut f0, mut f1, mut base0, mut base1) =
+        (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
     let quarter = if lin.speed != 0.0 { std::f64::consts::FRAC_PI_2 / lin.speed } else { 0.0 };
     model.set_element_filter(ElementFilter::NoExcitations);
     forces(model, 0.0, &lin.state, &lin.dofs, &mut base0);

@@ -128,11 +128,9 @@ fn node_offsets(model: &Model) -> Vec<usize> {
 /// Eigen-analysis of a linearisation.
 pub fn modes_of(model: &Model, lin: &Linearization) -> Result<ModalResult, AnalysisError> {
     let nf = lin.dofs.len();
-    let chol = lin
-        .mass
-        .clone()
-        .cholesky()
-        .ok_or_else(|| AnalysisError::Singular("the mass matrix of the free DOFs is not positive definite".into()))?;
+    let chol = lin.mass.clone().cholesky().ok_or_else(|| {
+        AnalysisError::Singular("the mass matrix of the free DOFs is not positive definite".into())
+    })?;
     let l = chol.l();
     let tilde = |m: &DMatrix<f64>| {
         let y = l.solve_lower_triangular(m).expect("triangular solve");
@@ -151,7 +149,8 @@ pub fn modes_of(model: &Model, lin: &Linearization) -> Result<ModalResult, Analy
         }
     }
     let fa = faer::Mat::<f64>::from_fn(n2, n2, |i, j| a[(i, j)]);
-    let evd = fa.eigen().map_err(|e| AnalysisError::Singular(format!("eigen-decomposition failed: {e:?}")))?;
+    let evd =
+        fa.eigen().map_err(|e| AnalysisError::Singular(format!("eigen-decomposition failed: {e:?}")))?;
     let s = evd.S();
     let u = evd.U();
     let (names, x) = node_table(model);
@@ -233,10 +232,19 @@ impl ModalResult {
 
     /// Mode shapes as CSV: one row per node and mode, real and imaginary parts.
     pub fn shapes_csv(&self, max_modes: usize) -> String {
-        let mut s = String::from("mode,frequency_hz,whirl,node,x_m,u_x_re,u_x_im,u_y_re,u_y_im,u_z_re,u_z_im,theta_y_re,theta_y_im,theta_z_re,theta_z_im\n");
+        let mut s = String::from(
+            "mode,frequency_hz,whirl,node,x_m,u_x_re,u_x_im,u_y_re,u_y_im,u_z_re,u_z_im,theta_y_re,theta_y_im,theta_z_re,theta_z_im\n",
+        );
         for (k, m) in self.modes.iter().take(max_modes).enumerate() {
             for (i, sh) in m.shape.iter().enumerate() {
-                s.push_str(&format!("{},{},{},{},{}", k + 1, m.frequency_hz, m.whirl.as_str(), self.nodes[i], self.node_x[i]));
+                s.push_str(&format!(
+                    "{},{},{},{},{}",
+                    k + 1,
+                    m.frequency_hz,
+                    m.whirl.as_str(),
+                    self.nodes[i],
+                    self.node_x[i]
+                ));
                 for c in sh {
                     s.push_str(&format!(",{},{}", c.re, c.im));
                 }
@@ -246,4 +254,3 @@ impl ModalResult {
         s
     }
 }
-

@@ -25,10 +25,17 @@ pub struct UnbalanceResponse {
 }
 
 /// Unbalance response of `node` (a node index into the model's node table) at each speed.
-pub fn unbalance_response(model: &mut Model, node: usize, speeds_rpm: &[f64]) -> Result<UnbalanceResponse, AnalysisError> {
+pub fn unbalance_response(
+    model: &mut Model,
+    node: usize,
+    speeds_rpm: &[f64],
+) -> Result<UnbalanceResponse, AnalysisError> {
     let (names, _) = super::modal::node_table(model);
     let node_name = names.get(node).cloned().ok_or_else(|| {
-        AnalysisError::Unsupported(format!("node {node} does not exist: the model has nodes 0 to {}", names.len().saturating_sub(1)))
+        AnalysisError::Unsupported(format!(
+            "node {node} does not exist: the model has nodes 0 to {}",
+            names.len().saturating_sub(1)
+        ))
     })?;
     // (flexible body, node within it) of the node-table index
     let mut node_in_flex = node;
@@ -51,15 +58,24 @@ pub fn unbalance_response(model: &mut Model, node: usize, speeds_rpm: &[f64]) ->
         let h = DMatrix::from_fn(n, n, |i, j| {
             Complex::new(lin.stiffness[(i, j)] - w * w * lin.mass[(i, j)], w * lin.damping[(i, j)])
         });
-        let x = h.lu().solve(&a).ok_or_else(|| AnalysisError::Singular(format!("the dynamic stiffness is singular at {rpm} rpm (undamped resonance?)")))?;
+        let x = h.lu().solve(&a).ok_or_else(|| {
+            AnalysisError::Singular(format!(
+                "the dynamic stiffness is singular at {rpm} rpm (undamped resonance?)"
+            ))
+        })?;
         let find = |c: usize| {
-            lin.dofs.iter().position(|d| d.flex == flex && d.node == node_in_flex && d.component == c).map_or(Complex::new(0.0, 0.0), |k| x[k])
+            lin.dofs
+                .iter()
+                .position(|d| d.flex == flex && d.node == node_in_flex && d.component == c)
+                .map_or(Complex::new(0.0, 0.0), |k| x[k])
         };
         ys.push(find(1));
         zs.push(find(2));
     }
     if !any_excitation {
-        return Err(AnalysisError::Unsupported("the scene has no unbalance (or other excitation element): add an `unbalance` element".into()));
+        return Err(AnalysisError::Unsupported(
+            "the scene has no unbalance (or other excitation element): add an `unbalance` element".into(),
+        ));
     }
     Ok(UnbalanceResponse { node: node_name, speeds_rpm: speeds_rpm.to_vec(), y: ys, z: zs })
 }
@@ -69,7 +85,13 @@ impl UnbalanceResponse {
     pub fn to_csv(&self) -> String {
         let mut s = String::from("speed_rpm,amplitude_y_m,phase_y_deg,amplitude_z_m,phase_z_deg\n");
         for ((rpm, y), z) in self.speeds_rpm.iter().zip(&self.y).zip(&self.z) {
-            s.push_str(&format!("{rpm},{},{},{},{}\n", y.norm(), y.arg().to_degrees(), z.norm(), z.arg().to_degrees()));
+            s.push_str(&format!(
+                "{rpm},{},{},{},{}\n",
+                y.norm(),
+                y.arg().to_degrees(),
+                z.norm(),
+                z.arg().to_degrees()
+            ));
         }
         s
     }

@@ -45,7 +45,14 @@ macro_rules! coeff_values {
             /// Values in SI, missing ones zero.
             pub fn values(&self) -> CoefficientArray {
                 let v = |o: Option<$t>| o.map_or(0.0, |q| q.value());
-                [v(self.xx), v(self.yy), v(self.zz), v(self.yz), v(self.zy), self.tilt.map_or(0.0, |q| q.value())]
+                [
+                    v(self.xx),
+                    v(self.yy),
+                    v(self.zz),
+                    v(self.yz),
+                    v(self.zy),
+                    self.tilt.map_or(0.0, |q| q.value()),
+                ]
             }
         }
     };
@@ -96,8 +103,22 @@ pub struct LinearBearing {
 
 impl LinearBearing {
     /// A constant bearing on `body` (for builders).
-    pub fn constant(name: Option<String>, body: String, k: Coefficients<Stiffness, AngularStiffness>, c: Coefficients<Damping, AngularDamping>) -> Self {
-        LinearBearing { name, body, stiffness: k, damping: c, table: Vec::new(), speed: None, bound: None, last: [0.0; 5] }
+    pub fn constant(
+        name: Option<String>,
+        body: String,
+        k: Coefficients<Stiffness, AngularStiffness>,
+        c: Coefficients<Damping, AngularDamping>,
+    ) -> Self {
+        LinearBearing {
+            name,
+            body,
+            stiffness: k,
+            damping: c,
+            table: Vec::new(),
+            speed: None,
+            bound: None,
+            last: [0.0; 5],
+        }
     }
 
     /// Stiffness and damping at spin speed `w` (rad/s).
@@ -111,7 +132,8 @@ impl LinearBearing {
         } else if w >= rows[rows.len() - 1].speed.value() {
             (rows.len() - 1, rows.len() - 1, 0.0)
         } else {
-            let i = rows.windows(2).position(|p| w >= p[0].speed.value() && w <= p[1].speed.value()).unwrap_or(0);
+            let i =
+                rows.windows(2).position(|p| w >= p[0].speed.value() && w <= p[1].speed.value()).unwrap_or(0);
             let (a, b) = (rows[i].speed.value(), rows[i + 1].speed.value());
             (i, i + 1, (w - a) / (b - a))
         };
@@ -137,14 +159,20 @@ impl ForceElement for LinearBearing {
     fn bind(&mut self, r: &mut Resolver) -> Result<(), BuildError> {
         let target = r.body("body", &self.body)?;
         if !matches!(target, BodyRef::Node { .. }) {
-            return Err(BuildError::at("body", "a linear bearing sits on a flexible-body node, written `body.node`"));
+            return Err(BuildError::at(
+                "body",
+                "a linear bearing sits on a flexible-body node, written `body.node`",
+            ));
         }
         if !self.table.is_empty() {
             if self.table.windows(2).any(|p| p[1].speed.value() <= p[0].speed.value()) {
                 return Err(BuildError::at("table", "table rows must be in increasing speed"));
             }
             if self.stiffness.values().iter().chain(self.damping.values().iter()).any(|v| *v != 0.0) {
-                return Err(BuildError::at("table", "give either a `table` or constant `stiffness`/`damping`, not both"));
+                return Err(BuildError::at(
+                    "table",
+                    "give either a `table` or constant `stiffness`/`damping`, not both",
+                ));
             }
         }
         let speed = match (self.speed, r.structure().speed_of(target)) {
@@ -152,7 +180,10 @@ impl ForceElement for LinearBearing {
             (None, s) => s,
         };
         if !self.table.is_empty() && speed.is_none() {
-            return Err(BuildError::at("speed", "a speed table needs a speed: give `speed` or a spinning host body"));
+            return Err(BuildError::at(
+                "speed",
+                "a speed table needs a speed: give `speed` or a spinning host body",
+            ));
         }
         self.bound = Some((target, speed));
         Ok(())
@@ -179,7 +210,11 @@ impl ForceElement for LinearBearing {
         let q = &ctx.flex_q(flex)[node * 5..node * 5 + 5];
         // the symmetric part stores energy; the skew part of cross-coupling does not
         let kyz = 0.5 * (k[3] + k[4]);
-        0.5 * (k[0] * q[0] * q[0] + k[1] * q[1] * q[1] + k[2] * q[2] * q[2] + 2.0 * kyz * q[1] * q[2] + k[5] * (q[3] * q[3] + q[4] * q[4]))
+        0.5 * (k[0] * q[0] * q[0]
+            + k[1] * q[1] * q[1]
+            + k[2] * q[2] * q[2]
+            + 2.0 * kyz * q[1] * q[2]
+            + k[5] * (q[3] * q[3] + q[4] * q[4]))
     }
     fn signals(&self) -> Vec<SignalSpec> {
         vec![

@@ -28,14 +28,17 @@ pub fn shear_coefficient(model: ShearModel, nu: f64, od: f64, id: f64) -> f64 {
         ShearModel::Cowper => {
             let m = id / od;
             let m2 = m * m;
-            6.0 * (1.0 + nu) * (1.0 + m2).powi(2) / ((7.0 + 6.0 * nu) * (1.0 + m2).powi(2) + (20.0 + 12.0 * nu) * m2)
+            6.0 * (1.0 + nu) * (1.0 + m2).powi(2)
+                / ((7.0 + 6.0 * nu) * (1.0 + m2).powi(2) + (20.0 + 12.0 * nu) * m2)
         }
         ShearModel::Hutchinson => {
             let (a, b) = (id, od);
             let (a2, b2) = (a * a, b * b);
             let (a4, b4) = (a2 * a2, b2 * b2);
             6.0 * (a2 + b2).powi(2) * (1.0 + nu).powi(2)
-                / (7.0 * a4 + 34.0 * a2 * b2 + 7.0 * b4
+                / (7.0 * a4
+                    + 34.0 * a2 * b2
+                    + 7.0 * b4
                     + nu * (12.0 * a4 + 48.0 * a2 * b2 + 12.0 * b4)
                     + nu * nu * (4.0 * a4 + 16.0 * a2 * b2 + 4.0 * b4))
         }
@@ -63,6 +66,9 @@ pub struct BeamElement {
 /// Where the textbook 8×8 bending DOF [x1, y1, α1, β1, x2, y2, α2, β2] sit in the 10×10 element.
 const BENDING: [usize; 8] = [1, 2, 3, 4, 6, 7, 8, 9];
 
+/// An 8×8 matrix in the textbook DOF order.
+pub type Textbook8 = [[f64; 8]; 8];
+
 /// The 8×8 bending matrices in the textbook order: (M_T + M_R, K_B, G, K_P per newton), and Φ.
 pub fn bending_matrices_textbook(
     length: f64,
@@ -70,7 +76,7 @@ pub fn bending_matrices_textbook(
     id: f64,
     mat: &Material,
     shear: ShearModel,
-) -> ([[f64; 8]; 8], [[f64; 8]; 8], [[f64; 8]; 8], [[f64; 8]; 8], f64) {
+) -> (Textbook8, Textbook8, Textbook8, Textbook8, f64) {
     let l = length;
     let a = PI / 4.0 * (od * od - id * id);
     let i = PI / 64.0 * (od.powi(4) - id.powi(4));
@@ -78,8 +84,11 @@ pub fn bending_matrices_textbook(
     let kappa = shear_coefficient(shear, mat.poisson_ratio, od, id);
     let phi = 12.0 * e * i / (kappa * mat.shear_modulus() * a * l * l);
     let p1 = 1.0 + phi;
-    let (m1, m2, m3) =
-        (156.0 + 294.0 * phi + 140.0 * phi * phi, (22.0 + 38.5 * phi + 17.5 * phi * phi) * l, 54.0 + 126.0 * phi + 70.0 * phi * phi);
+    let (m1, m2, m3) = (
+        156.0 + 294.0 * phi + 140.0 * phi * phi,
+        (22.0 + 38.5 * phi + 17.5 * phi * phi) * l,
+        54.0 + 126.0 * phi + 70.0 * phi * phi,
+    );
     let (m4, m5, m6) = (
         (13.0 + 31.5 * phi + 17.5 * phi * phi) * l,
         (4.0 + 7.0 * phi + 3.5 * phi * phi) * l * l,
@@ -109,8 +118,12 @@ pub fn bending_matrices_textbook(
             [c2, 0.0, 0.0, c4, -c2, 0.0, 0.0, c3],
         ]
     };
-    let (r1, r2, r3, r4) =
-        (36.0, (3.0 - 15.0 * phi) * l, (4.0 + 5.0 * phi + 10.0 * phi * phi) * l * l, (-1.0 - 5.0 * phi + 5.0 * phi * phi) * l * l);
+    let (r1, r2, r3, r4) = (
+        36.0,
+        (3.0 - 15.0 * phi) * l,
+        (4.0 + 5.0 * phi + 10.0 * phi * phi) * l * l,
+        (-1.0 - 5.0 * phi + 5.0 * phi * phi) * l * l,
+    );
     let mr = pattern_r(r1, r2, r3, r4);
     let fr = rho * i / (30.0 * l * p1 * p1);
     let kb = pattern_r(12.0, 6.0 * l, (4.0 + phi) * l * l, (2.0 - phi) * l * l);

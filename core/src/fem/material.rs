@@ -81,13 +81,16 @@ impl<'de> Deserialize<'de> for MaterialSpec {
         impl<'de> serde::de::Visitor<'de> for V {
             type Value = MaterialSpec;
             fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str("a material name such as \"steel\", or { youngs_modulus, poisson_ratio, density }")
+                f.write_str(
+                    "a material name such as \"steel\", or { youngs_modulus, poisson_ratio, density }",
+                )
             }
             fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<MaterialSpec, E> {
                 Ok(MaterialSpec::Named(v.to_string()))
             }
             fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<MaterialSpec, A::Error> {
-                Material::deserialize(serde::de::value::MapAccessDeserializer::new(map)).map(MaterialSpec::Values)
+                Material::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+                    .map(MaterialSpec::Values)
             }
         }
         d.deserialize_any(V)

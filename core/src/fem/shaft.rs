@@ -10,8 +10,8 @@
 use super::beam::{BeamElement, ShearModel};
 use super::disk::{DiskSpec, Placement};
 use super::material::MaterialSpec;
-use crate::body::{FlexNode, FlexibleBody, NODE_DOFS};
 use crate::body::flexible::NODE_DOF_NAMES;
+use crate::body::{FlexNode, FlexibleBody, NODE_DOFS};
 use crate::element::{Coefficients, LinearBearing, TableRow};
 use crate::joint::SpeedProfile;
 use crate::math::{DMatrix, Vec3};
@@ -175,7 +175,10 @@ impl ShaftComponent {
                 return Err(BuildError::at(&key, "need length > 0 and outer_diameter > inner_diameter ≥ 0"));
             }
             if s.elements == 0 {
-                return Err(BuildError::at(&format!("{key}.elements"), "a segment needs at least one element"));
+                return Err(BuildError::at(
+                    &format!("{key}.elements"),
+                    "a segment needs at least one element",
+                ));
             }
             let mat = match &s.material {
                 Some(m) => m.resolve().map_err(|e| BuildError::at(&format!("{key}.material"), e))?,
@@ -227,7 +230,12 @@ impl ShaftComponent {
 }
 
 /// Modal damping matrix C = M Φ diag(2 ζ_i ω_i) Φᵀ M on the free DOFs, from K and M.
-fn modal_damping(m: &DMatrix<f64>, k: &DMatrix<f64>, free: &[usize], ratios: &[f64]) -> Result<DMatrix<f64>, String> {
+fn modal_damping(
+    m: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    free: &[usize],
+    ratios: &[f64],
+) -> Result<DMatrix<f64>, String> {
     let n = m.nrows();
     let nf = free.len();
     let mf = DMatrix::from_fn(nf, nf, |i, j| m[(free[i], free[j])]);
@@ -266,8 +274,12 @@ impl Component for ShaftComponent {
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         let asm = self.assemble()?;
         let n = asm.mass.nrows();
-        let nodes: Vec<FlexNode> =
-            asm.x.iter().enumerate().map(|(i, &x)| FlexNode { name: format!("n{i}"), position: Vec3::new(x, 0.0, 0.0) }).collect();
+        let nodes: Vec<FlexNode> = asm
+            .x
+            .iter()
+            .enumerate()
+            .map(|(i, &x)| FlexNode { name: format!("n{i}"), position: Vec3::new(x, 0.0, 0.0) })
+            .collect();
         // supports: fixed DOFs on the body, bearings as elements
         let mut fixed = Vec::new();
         let mut bearings = Vec::new();
@@ -277,13 +289,19 @@ impl Component for ShaftComponent {
             let node = self.node_of(Placement { node: s.node, at: s.at }, &asm.x, &key)?;
             for f in &s.fixed {
                 let k = NODE_DOF_NAMES.iter().position(|d| d == f).ok_or_else(|| {
-                    BuildError::at(&format!("{key}.fixed"), format!("unknown DOF `{f}`: DOFs are {}", NODE_DOF_NAMES.join(", ")))
+                    BuildError::at(
+                        &format!("{key}.fixed"),
+                        format!("unknown DOF `{f}`: DOFs are {}", NODE_DOF_NAMES.join(", ")),
+                    )
                 })?;
                 fixed.push(node * NODE_DOFS + k);
             }
             let has_bearing = s.stiffness.is_some() || s.damping.is_some() || !s.table.is_empty();
             if !has_bearing && s.fixed.is_empty() {
-                return Err(BuildError::at(&key, "a support needs `fixed` DOFs, or `stiffness`/`damping`/`table`"));
+                return Err(BuildError::at(
+                    &key,
+                    "a support needs `fixed` DOFs, or `stiffness`/`damping`/`table`",
+                ));
             }
             if has_bearing {
                 let mut lb = LinearBearing::constant(
@@ -319,7 +337,8 @@ impl Component for ShaftComponent {
             }
             if !d.modal.is_empty() {
                 let k_total = &asm.stiffness + &k_supports;
-                damping += modal_damping(&asm.mass, &k_total, &free, &d.modal).map_err(|m| BuildError::at("damping.modal", m))?;
+                damping += modal_damping(&asm.mass, &k_total, &free, &d.modal)
+                    .map_err(|m| BuildError::at("damping.modal", m))?;
             }
         }
         let mut body = FlexibleBody::new(&self.name, nodes, asm.mass, damping, asm.stiffness, asm.gyroscopic)

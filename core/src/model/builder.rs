@@ -249,6 +249,14 @@ impl ModelBuilder {
             loads: Loads::for_structure(&s),
             flex_rhs: s.flex.iter().map(|f| DVector::zeros(f.dofs())).collect(),
         };
-        Ok(Model { structure: s, elements, element_names, element_signals, ws, evaluations: 0, elements_on: super::ElementFilter::All })
+        Ok(Model {
+            structure: s,
+            elements,
+            element_names,
+            element_signals,
+            ws,
+            evaluations: 0,
+            elements_on: super::ElementFilter::All,
+        })
     }
 }

@@ -14,7 +14,7 @@ use crate::body::flexible::NODE_DOF_NAMES;
 use crate::body::{FlexibleBody, NODE_DOFS, RIGID_STATE_LEN, RigidBody};
 use crate::element::{ForceElement, SignalSpec};
 use crate::joint::{AttachedBody, SpeedProfile, Spin};
-use crate::math::{DVector, Quat, Vec3, quat_from_slice, quat_to_array, tilt_rotation};
+use crate::math::{DMatrix, DVector, Quat, Vec3, quat_from_slice, quat_to_array, tilt_rotation};
 use crate::state::{StateLayout, TolClass};
 
 /// Something loads can act on.
@@ -393,19 +393,44 @@ impl Model {
         }
     }
 
-    /// Generalised forces on every flexible body at (t, y), before the mass matrix is applied:
-    /// element loads (including those on attached bodies) − K q − C q̇ − Ω G q̇ − attached
-    /// gyroscopic terms. Linearised analyses differentiate this, which keeps M⁻¹ (and its
-    /// conditioning) out of their stiffness and damping matrices.
-    pub fn generalized_forces(&mut self, t: f64, y: &[f64]) -> &[DVector<f64>] {
-        self.forces(t, y);
-        &self.ws.flex_rhs
-    }
-
-    /// Evaluate elements and assemble rigid-body loads and flexible-body force vectors.
-    fn forces(&mut self, t: f64, y: &[f64]) {
+    /// Generalised forces of the force elements alone on every flexible body at (t, y),
+    /// including loads on attached bodies returned to their nodes (the internal K, C, Ω G terms
+    /// of the bodies are not included: see `internal_matrices`). Linearised analyses
+    /// differentiate this.
+    pub fn element_forces(&mut self, t: f64, y: &[f64]) -> &[DVector<f64>] {
         self.prepare(t, y);
         self.apply_elements(t, y);
+        self.return_attached_loads();
+        &self.ws.loads.flex
+    }
+
+    /// The bodies' own linear terms at spin speeds `ws.spins` evaluated at time t: for flexible
+    /// body `i`, (K, C + Ω G + attached gyroscopic coupling), so that the internal force is
+    /// −K q − C_int q̇. Fixed DOFs have zero rows and columns.
+    pub fn internal_matrices(&mut self, t: f64, i: usize) -> (DMatrix<f64>, DMatrix<f64>) {
+        let s = &self.structure;
+        let fb = &s.flex[i];
+        let spin = |p: usize| s.speeds[p].at(t).speed;
+        let mut c = fb.damping.clone();
+        if let Some(sp) = fb.speed {
+            c += &fb.gyroscopic * spin(sp);
+        }
+        for si in &fb.spinning {
+            let b = si.node * NODE_DOFS;
+            let h = si.polar * spin(si.speed);
+            c[(b + 3, b + 4)] += h;
+            c[(b + 4, b + 3)] -= h;
+        }
+        for (k, fixed) in fb.fixed.iter().enumerate() {
+            if *fixed {
+                c.row_mut(k).fill(0.0);
+                c.column_mut(k).fill(0.0);
+            }
+        }
+        (fb.stiffness.clone(), c)
+    }
+
+    fn return_attached_loads(&mut self) {
         let s = &self.structure;
         let ws = &mut self.ws;
         // Loads on attached bodies go to their host nodes (the spin torque to the drive).
@@ -419,6 +444,15 @@ impl Model {
             g[b + 3] += tau.y;
             g[b + 4] += tau.z;
         }
+    }
+
+    /// Evaluate elements and assemble rigid-body loads and flexible-body force vectors.
+    fn forces(&mut self, t: f64, y: &[f64]) {
+        self.prepare(t, y);
+        self.apply_elements(t, y);
+        self.return_attached_loads();
+        let s = &self.structure;
+        let ws = &mut self.ws;
         for (i, fb) in s.flex.iter().enumerate() {
             let o = s.layout.flex_offset[i];
             let n = fb.dofs();

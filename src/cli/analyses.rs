@@ -1,0 +1,229 @@
+//! The rotordynamic commands: `modal`, `campbell`, `unbalance`, `static`, and `info`.
+
+use super::load_scene;
+use crate::plot::SavePng;
+use crate::plot::results::campbell_chart;
+use anyhow::{Context as _, Result, bail};
+use raceway_core::analysis;
+use raceway_core::model::Model;
+use raceway_core::units::AngularVelocity;
+use std::path::{Path, PathBuf};
+
+/// Parse "5400rpm" / "5400 rpm" / "90 rev/s" into rpm.
+pub fn parse_speed(s: &str) -> Result<f64> {
+    let w = AngularVelocity::parse(s).map_err(|e| anyhow::anyhow!("speed `{s}`: {e}"))?;
+    Ok(w.value() * 30.0 / std::f64::consts::PI)
+}
+
+/// Parse a speed range `START:STOP:STEP UNIT` (e.g. `0:10000:100rpm`) into speeds in rpm.
+pub fn parse_speed_range(s: &str) -> Result<Vec<f64>> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let [a, b, c] = parts.as_slice() else {
+        bail!("speed range `{s}`: write START:STOP:STEP with a unit after the step, e.g. 0:10000:100rpm");
+    };
+    let step_q = AngularVelocity::parse(c).map_err(|e| anyhow::anyhow!("speed range `{s}`: step: {e}"))?;
+    let unit = c.trim_start_matches(|ch: char| ch.is_ascii_digit() || ".+-eE".contains(ch)).trim();
+    let num = |t: &str, what: &str| -> Result<f64> {
+        if t.trim().chars().any(|ch| ch.is_alphabetic() && ch != 'e' && ch != 'E') {
+            return Ok(AngularVelocity::parse(t)
+                .map_err(|e| anyhow::anyhow!("speed range `{s}`: {what}: {e}"))?
+                .value());
+        }
+        Ok(AngularVelocity::parse(&format!("{} {unit}", t.trim()))
+            .map_err(|e| anyhow::anyhow!("speed range `{s}`: {what}: {e}"))?
+            .value())
+    };
+    let (lo, hi, step) = (num(a, "start")?, num(b, "stop")?, step_q.value());
+    if step.is_nan() || step <= 0.0 {
+        bail!("speed range `{s}`: the step must be positive");
+    }
+    if hi < lo {
+        bail!("speed range `{s}`: STOP must not be below START");
+    }
+    let n = ((hi - lo) / step + 1e-9).floor() as usize + 1;
+    if n > 100_000 {
+        bail!("speed range `{s}` has {n} speeds; at most 100000");
+    }
+    let to_rpm = 30.0 / std::f64::consts::PI;
+    Ok((0..n).map(|i| (lo + i as f64 * step) * to_rpm).collect())
+}
+
+fn model_of(scene: &Path, set: &[String]) -> Result<Model> {
+    let loaded = load_scene(scene, set)?;
+    loaded.build().map_err(|e| anyhow::anyhow!("{e}"))
+}
+
+fn out_dir(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))
+}
+
+fn write(path: PathBuf, text: &str) -> Result<()> {
+    std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// `raceway modal`.
+pub fn modal(
+    scene: &Path,
+    speed: &str,
+    modes: usize,
+    json: bool,
+    out: Option<&Path>,
+    set: &[String],
+) -> Result<()> {
+    let rpm = parse_speed(speed)?;
+    let mut model = model_of(scene, set)?;
+    let r = analysis::modal(&mut model, rpm * std::f64::consts::PI / 30.0)?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&r.to_json(modes))?);
+    } else {
+        println!("modes of {} at {rpm} rpm", scene.display());
+        println!("{:>4}  {:>12}  {:>10}  whirl", "mode", "freq (Hz)", "damping");
+        for (k, m) in r.modes.iter().take(modes).enumerate() {
+            println!(
+                "{:>4}  {:>12.4}  {:>10.5}  {}",
+                k + 1,
+                m.frequency_hz,
+                m.damping_ratio,
+                m.whirl.as_str()
+            );
+        }
+    }
+    if let Some(dir) = out {
+        out_dir(dir)?;
+        write(dir.join("modes.json"), &(serde_json::to_string_pretty(&r.to_json(modes))? + "\n"))?;
+        write(dir.join("mode_shapes.csv"), &r.shapes_csv(modes))?;
+        r.save_png(&dir.join("mode_shapes.png"))?;
+        eprintln!("wrote modes.json, mode_shapes.csv and mode_shapes.png in {}", dir.display());
+    }
+    Ok(())
+}
+
+/// `raceway campbell`.
+pub fn campbell(
+    scene: &Path,
+    speeds: &str,
+    modes: usize,
+    orders: &[f64],
+    out: &Path,
+    set: &[String],
+) -> Result<()> {
+    let speeds = parse_speed_range(speeds)?;
+    let mut model = model_of(scene, set)?;
+    let started = std::time::Instant::now();
+    let c = analysis::campbell(&mut model, &speeds, modes, orders)?;
+    out_dir(out)?;
+    write(out.join("campbell.csv"), &c.to_csv())?;
+    write(out.join("criticals.json"), &(serde_json::to_string_pretty(&c.criticals_json())? + "\n"))?;
+    let chart = campbell_chart(&c, &format!("Campbell diagram — {}", scene.display()));
+    chart.save_png(&out.join("campbell.png"), 1100, 700)?;
+    eprintln!(
+        "{} speeds in {:.3} s; critical speeds (rpm): {}; wrote campbell.csv, campbell.png, criticals.json in {}",
+        speeds.len(),
+        started.elapsed().as_secs_f64(),
+        c.criticals.iter().map(|c| format!("{:.1}", c.speed_rpm)).collect::<Vec<_>>().join(", "),
+        out.display()
+    );
+    Ok(())
+}
+
+fn resolve_node(model: &Model, node: &str) -> Result<usize> {
+    let (names, _) = analysis::modal::node_table(model);
+    if let Ok(i) = node.parse::<usize>() {
+        if i < names.len() {
+            return Ok(i);
+        }
+        bail!("--node {i}: the model has nodes 0 to {}", names.len().saturating_sub(1));
+    }
+    names.iter().position(|n| n == node).ok_or_else(|| {
+        anyhow::anyhow!(
+            "--node `{node}`: give a node index or a name such as `{}`",
+            names.first().map_or("rotor.n0", |s| s.as_str())
+        )
+    })
+}
+
+/// `raceway unbalance`.
+pub fn unbalance(scene: &Path, speeds: &str, node: &str, out: &Path, set: &[String]) -> Result<()> {
+    let speeds = parse_speed_range(speeds)?;
+    let mut model = model_of(scene, set)?;
+    let idx = resolve_node(&model, node)?;
+    let started = std::time::Instant::now();
+    let r = analysis::unbalance_response(&mut model, idx, &speeds)?;
+    out_dir(out)?;
+    write(out.join("response.csv"), &r.to_csv())?;
+    r.save_png(&out.join("response.png"))?;
+    let y: Vec<f64> = r.y.iter().map(|c| c.norm() * 1e6).collect();
+    let (imax, peak) = y.iter().enumerate().fold((0, 0.0), |a, (i, v)| if *v > a.1 { (i, *v) } else { a });
+    eprintln!(
+        "{} speeds in {:.3} s; peak u_y {:.3} µm at {:.0} rpm; wrote response.csv and response.png in {}",
+        speeds.len(),
+        started.elapsed().as_secs_f64(),
+        peak,
+        speeds[imax],
+        out.display()
+    );
+    Ok(())
+}
+
+/// `raceway static`.
+pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &[String]) -> Result<()> {
+    let rpm = parse_speed(speed)?;
+    let mut model = model_of(scene, set)?;
+    let r = analysis::static_deflection(&mut model, rpm * std::f64::consts::PI / 30.0)?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&r)?);
+    } else {
+        println!(
+            "{:>12}  {:>10}  {:>12}  {:>12}  {:>12}",
+            "node", "x (mm)", "u_x (µm)", "u_y (µm)", "u_z (µm)"
+        );
+        for ((n, x), d) in r.nodes.iter().zip(&r.x).zip(&r.displacement) {
+            println!(
+                "{n:>12}  {:>10.3}  {:>12.4}  {:>12.4}  {:>12.4}",
+                x * 1e3,
+                d[0] * 1e6,
+                d[1] * 1e6,
+                d[2] * 1e6
+            );
+        }
+    }
+    if let Some(dir) = out {
+        out_dir(dir)?;
+        write(dir.join("static.csv"), &r.to_csv())?;
+        r.save_png(&dir.join("static.png"))?;
+        eprintln!("wrote static.csv and static.png in {}", dir.display());
+    }
+    Ok(())
+}
+
+/// `raceway info`: bodies, nodes and their positions, elements, channels.
+pub fn info(scene: &Path, set: &[String]) -> Result<()> {
+    let model = model_of(scene, set)?;
+    let s = &model.structure;
+    for b in &s.rigid {
+        println!("rigid body {}: mass {} kg", b.name, b.mass);
+    }
+    for f in &s.flex {
+        println!(
+            "flexible body {}: {} nodes, {} DOF ({} fixed)",
+            f.name,
+            f.nodes.len(),
+            f.dofs(),
+            f.fixed.iter().filter(|x| **x).count()
+        );
+        for n in &f.nodes {
+            println!("  {}.{:<6} x = {:>10.3} mm", f.name, n.name, n.position.x * 1e3);
+        }
+    }
+    for a in &s.attached {
+        println!(
+            "attached body {} on {}.{}: mass {} kg",
+            a.name, s.flex[a.flex].name, s.flex[a.flex].nodes[a.node].name, a.mass
+        );
+    }
+    for (name, e) in model.element_names.iter().zip(&model.elements) {
+        println!("element {name} ({})", e.typetag_name());
+    }
+    println!("{} state entries; {} recordable channels", s.layout.len(), model.channels().len());
+    Ok(())
+}
