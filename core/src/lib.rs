@@ -6,6 +6,8 @@
 //!   [`model::ModelBuilder`]; the compiled [`model::Model`] evaluates the right-hand side;
 //! - [`body`], [`joint`], [`element`]: rigid and flexible bodies, joints by elimination,
 //!   force elements;
+//! - [`fem`]: Timoshenko shaft elements, disks, materials, the `shaft` component;
+//! - [`analysis`]: static deflection, modal analysis, Campbell diagram, unbalance response;
 //! - [`solver`]: Dormand–Prince 5(4) with dense output, fixed-step RK4;
 //! - [`record`]: NPY output of declared channels and `summary.json`;
 //! - [`sim`]: one run from a loaded scene, wiring the pieces together.
