@@ -1,5 +1,5 @@
-//! raceway-tribology: contact and lubrication laws for rolling-element machines (Hertz point
-//! and line contact, EHL film thickness, traction, ball–pocket and cage–land hydrodynamics).
+//! raceway-tribology: contact and lubrication laws for rolling-element machines, reusable by any
+//! rolling-element plugin and by user crates that bring their own laws.
 //!
-//! Not yet written: this crate is a placeholder in the workspace so that the layout of
-//! DESIGN.md holds; the laws arrive with the tribology issue.
+//! - [`hertz`]: Hertz point contact (exact and closed forms), contacts in series, line contact.
+pub mod hertz;
