@@ -204,7 +204,7 @@ mod tests {
         let (k, e) = elliptic_integrals(0.0);
         assert!((k - PI / 2.0).abs() < 1e-15 && (e - PI / 2.0).abs() < 1e-15);
         let (k, e) = elliptic_integrals(0.99);
-        assert!((k - 3.6956373629898747).abs() < 1e-12 && (e - 1.0159935450252240).abs() < 1e-12);
+        assert!((k - 3.6956373629898747).abs() < 1e-12 && (e - 1.015993545025224).abs() < 1e-12);
     }
 
     /// physics-notes §2.3 test vectors (check_hertz.py): steel E = 208 GPa, ν = 0.3,
