@@ -439,3 +439,118 @@ fn speed_dependent_bearing_table_is_interpolated() {
     let f = r.modes.iter().find(|m| m.whirl != Whirl::Axial).unwrap().frequency_hz;
     assert!((f - expected).abs() / expected < 1e-6, "{f} vs {expected}");
 }
+
+#[test]
+fn modal_damping_list_counts_distinct_modes_not_planes() {
+    // Review finding: each entry of `modal` belongs to one mode (both planes of a bending
+    // mode), rigid-body modes take none. Pinned shaft, first three bending modes (the first
+    // axial mode is far above): ζ = 0.01, 0.05, 0.10. Tolerance 1e-4.
+    let text = pinned_shaft(1.0, 0.02, 20, "cowper")
+        .replace("shear = \"cowper\"", "shear = \"cowper\"\ndamping = { modal = [0.01, 0.05, 0.10] }");
+    let mut model = common::load(&text).build().unwrap();
+    let r = modal(&mut model, 0.0).unwrap();
+    let lateral: Vec<_> = r.modes.iter().filter(|m| m.whirl != Whirl::Axial).take(6).collect();
+    for (i, md) in lateral.iter().enumerate() {
+        let want = [0.01, 0.05, 0.10][i / 2];
+        assert!(
+            (md.damping_ratio - want).abs() < 1e-4,
+            "mode {} at {} Hz: ζ = {} (want {want})",
+            i + 1,
+            md.frequency_hz,
+            md.damping_ratio
+        );
+    }
+    // A free–free shaft (nothing fixed, nothing supported) has rigid-body modes: they are
+    // counted apart, not reported as modes, and take no entry of the list.
+    let free = text.replace("  { node = 0, fixed = [\"u_x\", \"u_y\", \"u_z\"] },\n  { node = 20, fixed = [\"u_y\", \"u_z\"] },\n", "");
+    assert!(!free.contains("fixed"), "test bug: supports still there");
+    let free = free.replace("supports = [\n]", "");
+    let mut model = common::load(&free).build().unwrap();
+    let lin = raceway_core::analysis::linear::free_dofs(&model).unwrap();
+    assert_eq!(lin.len(), 105);
+    let r = modal(&mut model, 0.0).unwrap();
+    assert_eq!(r.rigid_body_roots, 5, "3 translations + 2 tilts");
+    let bending: Vec<_> = r.modes.iter().filter(|m| m.whirl != Whirl::Axial).take(2).collect();
+    for md in bending {
+        assert!(
+            (md.damping_ratio - 0.01).abs() < 1e-4,
+            "free–free first bending at {} Hz: ζ = {}",
+            md.frequency_hz,
+            md.damping_ratio
+        );
+    }
+    // ... while its static deflection is undetermined: a clear error, not an answer.
+    let err = static_deflection(&mut model, 0.0).unwrap_err().to_string();
+    assert!(err.contains("free rigid-body motion"), "{err}");
+}
+
+#[test]
+fn unsupported_motions_and_instability_are_reported() {
+    // Without an axial support the static problem is singular: the error names the free DOF.
+    let text = pinned_shaft(1.0, 0.02, 10, "cowper")
+        .replace("fixed = [\"u_x\", \"u_y\", \"u_z\"]", "fixed = [\"u_y\", \"u_z\"]");
+    let mut model = common::load(&text).build().unwrap();
+    let err = static_deflection(&mut model, 0.0).unwrap_err().to_string();
+    assert!(err.contains("free rigid-body motion") && err.contains("u_x"), "{err}");
+    // Every DOF fixed: an error, not a panic.
+    let text = pinned_shaft(0.1, 0.02, 1, "cowper").replace(
+        "supports = [\n  { node = 0, fixed = [\"u_x\", \"u_y\", \"u_z\"] },\n  { node = 1, fixed = [\"u_y\", \"u_z\"] },\n]",
+        "supports = [\n  { node = 0, fixed = [\"u_x\", \"u_y\", \"u_z\", \"theta_y\", \"theta_z\"] },\n  { node = 1, fixed = [\"u_x\", \"u_y\", \"u_z\", \"theta_y\", \"theta_z\"] },\n]",
+    );
+    assert!(text.contains("theta_y"), "test bug");
+    let mut model = common::load(&text).build().unwrap();
+    let err = modal(&mut model, 0.0).unwrap_err().to_string();
+    assert!(err.contains("every DOF"), "{err}");
+    // Compression beyond the Euler load: the first mode turns into a divergent root.
+    let (l, d): (f64, f64) = (1.0, 0.02);
+    let euler_load = PI * PI * E * PI * d.powi(4) / 64.0 / (l * l);
+    let text = pinned_shaft(l, d, 20, "none")
+        .replace("shear = \"none\"", &format!("shear = \"none\"\naxial_force = \"{} N\"", -1.2 * euler_load));
+    let mut model = common::load(&text).build().unwrap();
+    let r = modal(&mut model, 0.0).unwrap();
+    assert_eq!(r.divergent_roots.len(), 2, "both planes buckle: {:?}", r.divergent_roots);
+}
+
+/// A node held radially by nine preloaded Hertz contacts around it (a caricature of a
+/// preloaded ball bearing): the loads cancel only to rounding at the centre.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+struct TestPreloadedRing {
+    body: String,
+    #[serde(skip)]
+    target: Option<raceway_core::model::BodyRef>,
+}
+
+#[typetag::serde(name = "test_preloaded_ring")]
+impl raceway_core::element::ForceElement for TestPreloadedRing {
+    fn bind(&mut self, r: &mut raceway_core::model::Resolver) -> Result<(), raceway_core::model::BuildError> {
+        self.target = Some(r.body("body", &self.body)?);
+        Ok(())
+    }
+    fn apply(&mut self, ctx: &raceway_core::model::Context, loads: &mut raceway_core::model::Loads) {
+        let t = self.target.unwrap();
+        let p = ctx.kinematics(t).position;
+        let (k, delta0) = (1e10, 1e-5);
+        let mut f = raceway_core::math::Vec3::zeros();
+        for j in 0..9 {
+            let psi = 2.0 * PI * j as f64 / 9.0;
+            let n = raceway_core::math::Vec3::new(0.0, psi.cos(), psi.sin());
+            let delta = (delta0 + p.dot(&n)).max(0.0);
+            f -= n * (k * delta.powf(1.5));
+        }
+        loads.add(t, f, raceway_core::math::Vec3::zeros());
+    }
+}
+
+#[test]
+fn newton_converges_when_the_residual_is_at_rounding_level() {
+    // Review finding: with a preloaded nonlinear support the initial residual is ~1e-13 N, not
+    // zero; the equilibrium must be accepted (and the preload stiffness found), not rejected.
+    let text = pinned_shaft(1.0, 0.02, 10, "cowper")
+        + "\n[[element]]\ntype = \"test_preloaded_ring\"\nbody = \"rotor.n5\"\n";
+    let mut model = common::load(&text).build().unwrap();
+    let r = static_deflection(&mut model, 0.0).unwrap();
+    assert!(r.displacement[5][1].abs() < 1e-12, "{:?}", r.displacement[5]);
+    let base = lateral_frequencies(&pinned_shaft(1.0, 0.02, 10, "cowper"), 0.0)[0];
+    let with_ring = lateral_frequencies(&text, 0.0)[0];
+    assert!(with_ring > 1.5 * base, "the preloaded ring must stiffen the shaft: {with_ring} vs {base} Hz");
+}

@@ -72,7 +72,21 @@ pub fn modal(
 ) -> Result<()> {
     let rpm = parse_speed(speed)?;
     let mut model = model_of(scene, set)?;
-    let r = analysis::modal(&mut model, rpm * std::f64::consts::PI / 30.0)?;
+    let mut r = analysis::modal(&mut model, rpm * std::f64::consts::PI / 30.0)?;
+    r.speed_rpm = rpm;
+    if r.rigid_body_roots > 0 {
+        eprintln!(
+            "note: {} free rigid-body motion(s) (zero eigenvalues) left out of the modes",
+            r.rigid_body_roots
+        );
+    }
+    if !r.divergent_roots.is_empty() {
+        eprintln!(
+            "warning: the operating point is statically unstable: {} divergent root(s), growth rates {:?} 1/s (buckling or negative stiffness?)",
+            r.divergent_roots.len(),
+            r.divergent_roots
+        );
+    }
     if json {
         println!("{}", serde_json::to_string_pretty(&r.to_json(modes))?);
     } else {

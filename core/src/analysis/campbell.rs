@@ -1,7 +1,7 @@
 //! Campbell diagram: modes over a speed range, and the critical speeds where a forward-whirl
 //! mode's frequency crosses an excitation order (1× by default): f_i(Ω) = k·Ω/2π, found by
 //! linear interpolation between neighbouring speeds. Backward-whirl crossings are listed apart
-//! (an isotropic rotor's unbalance does not excite them).
+//! (an isotropic rotor's unbalance does not excite them), and so are axial ones.
 
 use super::linear::AnalysisError;
 use super::modal::{ModalResult, Whirl, modal};
@@ -35,10 +35,12 @@ pub struct CampbellResult {
     pub modes: usize,
     /// Orders.
     pub orders: Vec<f64>,
-    /// Forward (and axial) crossings.
+    /// Forward-whirl crossings: the critical speeds.
     pub criticals: Vec<Critical>,
     /// Backward crossings.
     pub backward: Vec<Critical>,
+    /// Axial (and unlabelled) crossings.
+    pub other: Vec<Critical>,
 }
 
 /// Run modal analyses at each speed (rpm) and find crossings with `orders`.
@@ -50,10 +52,13 @@ pub fn campbell(
 ) -> Result<CampbellResult, AnalysisError> {
     let mut points = Vec::with_capacity(speeds_rpm.len());
     for &rpm in speeds_rpm {
-        points.push(modal(model, rpm * PI / 30.0)?);
+        let mut p = modal(model, rpm * PI / 30.0)?;
+        p.speed_rpm = rpm;
+        points.push(p);
     }
     let mut criticals = Vec::new();
     let mut backward = Vec::new();
+    let mut other = Vec::new();
     for &order in orders {
         for m in 0..modes {
             for w in points.windows(2) {
@@ -72,20 +77,24 @@ pub fn campbell(
                     frequency_hz: a.frequency_hz + s * (b.frequency_hz - a.frequency_hz),
                     mode: m + 1,
                     order,
-                    whirl: if s < 0.5 { a.whirl } else { b.whirl },
+                    // the label of the nearer end, unless that end is unlabelled (standstill)
+                    whirl: match (a.whirl, b.whirl) {
+                        (Whirl::Mixed, w) | (w, Whirl::Mixed) => w,
+                        _ if s < 0.5 => a.whirl,
+                        _ => b.whirl,
+                    },
                 };
                 match c.whirl {
+                    Whirl::Forward => criticals.push(c),
                     Whirl::Backward => backward.push(c),
-                    Whirl::Mixed if a.whirl == Whirl::Backward || b.whirl == Whirl::Backward => {
-                        backward.push(c)
-                    }
-                    _ => criticals.push(c),
+                    Whirl::Axial | Whirl::Mixed => other.push(c),
                 }
             }
         }
     }
     criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     backward.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
+    other.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     Ok(CampbellResult {
         speeds_rpm: speeds_rpm.to_vec(),
         points,
@@ -93,6 +102,7 @@ pub fn campbell(
         orders: orders.to_vec(),
         criticals,
         backward,
+        other,
     })
 }
 
@@ -129,6 +139,7 @@ impl CampbellResult {
             "orders": self.orders,
             "crossings": self.criticals,
             "backward_crossings": self.backward,
+            "axial_or_unlabelled_crossings": self.other,
         })
     }
 }

@@ -91,6 +91,9 @@ pub fn free_dofs(model: &Model) -> Result<Vec<Dof>, AnalysisError> {
             });
         }
     }
+    if dofs.is_empty() {
+        return Err(AnalysisError::Unsupported("every DOF of the scene is fixed: nothing can move".into()));
+    }
     Ok(dofs)
 }
 
@@ -122,23 +125,6 @@ fn internal(model: &mut Model, t: f64, dofs: &[Dof]) -> (DMatrix<f64>, DMatrix<f
         })
     };
     (pick(0), pick(1))
-}
-
-/// Total generalised force on the free DOFs: element forces − K q − C_int q̇.
-fn residual(
-    model: &mut Model,
-    t: f64,
-    y: &[f64],
-    dofs: &[Dof],
-    k: &DMatrix<f64>,
-    c: &DMatrix<f64>,
-) -> DVector<f64> {
-    let n = dofs.len();
-    let mut f = DVector::zeros(n);
-    forces(model, t, y, dofs, &mut f);
-    let q = DVector::from_fn(n, |i, _| y[dofs[i].state]);
-    let v = DVector::from_fn(n, |i, _| y[dofs[i].state_rate]);
-    f - k * q - c * v
 }
 
 /// The element part of K_eff (−∂f_el/∂q), and of C_eff (−∂f_el/∂q̇) when `rates`.
@@ -187,43 +173,125 @@ fn free_mass(model: &Model, dofs: &[Dof]) -> DMatrix<f64> {
     })
 }
 
-/// Static equilibrium at constant speed `omega` (excitations left out), by Newton.
-pub fn static_equilibrium(model: &mut Model, omega: f64) -> Result<Vec<f64>, AnalysisError> {
+/// Names a free motion: the DOF where a null vector of the stiffness is largest.
+fn describe_null_motion(k: &DMatrix<f64>, dofs: &[Dof], model: &Model) -> Option<String> {
+    let svd = k.clone().svd(false, true);
+    let smax = svd.singular_values.max();
+    let (imin, smin) = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .fold((0, f64::INFINITY), |a, (i, v)| if *v < a.1 { (i, *v) } else { a });
+    if smin > 1e-11 * smax {
+        return None;
+    }
+    let vt = svd.v_t.as_ref()?;
+    let row = vt.row(imin);
+    let (j, _) =
+        row.iter().enumerate().fold((0, 0.0f64), |a, (j, v)| if v.abs() > a.1 { (j, v.abs()) } else { a });
+    let d = &dofs[j];
+    let f = &model.structure.flex[d.flex];
+    Some(format!(
+        "the stiffness is singular: the scene has a free rigid-body motion, largest in `{}.{}.{}`; add a support (or `fixed` DOFs) that holds it",
+        f.name,
+        f.nodes[d.node].name,
+        crate::body::flexible::NODE_DOF_NAMES[d.component]
+    ))
+}
+
+/// Static equilibrium at constant speed `omega` (excitations left out), by Newton with
+/// backtracking. Converged when every residual force is below 1e-10 of the largest force in
+/// play (element loads, K q) plus 1e-9 N, or the Newton step is below 1e-13 m (rad).
+///
+/// With `determined`, a singular stiffness is an error even when the unloaded state already is
+/// in equilibrium (a static deflection of a rotor free to slide is undetermined); without it (the
+/// operating point of a modal analysis) a free-free rotor at rest is accepted.
+pub fn static_equilibrium(
+    model: &mut Model,
+    omega: f64,
+    determined: bool,
+) -> Result<Vec<f64>, AnalysisError> {
     let dofs = free_dofs(model)?;
     model.set_constant_speed(omega);
     model.set_element_filter(ElementFilter::NoExcitations);
-    let mut y = model.initial_state();
-    for d in &dofs {
-        y[d.state_rate] = 0.0;
-    }
-    let (k_int, c_int) = internal(model, 0.0, &dofs);
-    let mut result = Err(AnalysisError::NoEquilibrium("Newton did not converge in 50 iterations".into()));
-    let mut f = residual(model, 0.0, &y, &dofs, &k_int, &c_int);
-    let force_scale = f.amax().max(1e-300);
-    for _ in 0..50 {
-        let (k_el, _) = element_jacobians(model, 0.0, &y, &dofs, false);
-        let Some(dq) = (&k_int + k_el).lu().solve(&f) else {
-            result = Err(AnalysisError::Singular(
-                "the stiffness is singular: the rotor has a free rigid-body motion (add supports, an axial one too)".into(),
-            ));
-            break;
-        };
-        for (k, d) in dofs.iter().enumerate() {
-            y[d.state] += dq[k];
-        }
-        f = residual(model, 0.0, &y, &dofs, &k_int, &c_int);
-        if f.amax() <= 1e-10 * force_scale || f.amax() == 0.0 {
-            result = Ok(());
-            break;
+    let mut result = newton(model, &dofs);
+    if determined && let Ok(y) = &result {
+        let (k_int, _) = internal(model, 0.0, &dofs);
+        let (k_el, _) = element_jacobians(model, 0.0, y, &dofs, false);
+        if let Some(msg) = describe_null_motion(&(k_int + k_el), &dofs, model) {
+            result = Err(AnalysisError::Singular(msg));
         }
     }
     model.set_element_filter(ElementFilter::All);
-    result.map(|_| y)
+    result
+}
+
+fn newton(model: &mut Model, dofs: &[Dof]) -> Result<Vec<f64>, AnalysisError> {
+    let n = dofs.len();
+    let mut y = model.initial_state();
+    for d in dofs {
+        y[d.state_rate] = 0.0;
+    }
+    let (k_int, _) = internal(model, 0.0, dofs);
+    let mut f_el = DVector::zeros(n);
+    let eval = |model: &mut Model,
+                y: &[f64],
+                f_el: &mut DVector<f64>|
+     -> Result<(DVector<f64>, f64), AnalysisError> {
+        forces(model, 0.0, y, dofs, f_el);
+        let q = DVector::from_fn(n, |i, _| y[dofs[i].state]);
+        let kq = &k_int * &q;
+        let r = &*f_el - &kq;
+        if r.iter().any(|v| !v.is_finite()) {
+            return Err(AnalysisError::NoEquilibrium(
+                "a force became NaN or infinite during the Newton iterations".into(),
+            ));
+        }
+        let scale = f_el.iter().chain(kq.iter()).fold(0.0f64, |a, v| a.max(v.abs()));
+        Ok((r, 1e-10 * scale + 1e-9))
+    };
+    let (mut r, mut tol) = eval(model, &y, &mut f_el)?;
+    for _ in 0..60 {
+        if r.iter().all(|v| v.abs() <= tol) {
+            return Ok(y);
+        }
+        let (k_el, _) = element_jacobians(model, 0.0, &y, dofs, false);
+        let k = &k_int + k_el;
+        if let Some(msg) = describe_null_motion(&k, dofs, model) {
+            return Err(AnalysisError::Singular(msg));
+        }
+        let Some(dq) = k.lu().solve(&r) else {
+            return Err(AnalysisError::Singular("the stiffness is singular".into()));
+        };
+        // backtracking: accept the largest step (1, 1/2, ...) that does not increase |r|
+        let r0 = r.norm();
+        let mut step = 1.0;
+        let y_old = y.clone();
+        loop {
+            for (k, d) in dofs.iter().enumerate() {
+                y[d.state] = y_old[d.state] + step * dq[k];
+            }
+            let (r_new, tol_new) = eval(model, &y, &mut f_el)?;
+            if r_new.norm() <= r0 || step < 1e-3 {
+                r = r_new;
+                tol = tol_new;
+                break;
+            }
+            step *= 0.5;
+        }
+        if step * dq.amax() <= 1e-13 {
+            return Ok(y);
+        }
+    }
+    Err(AnalysisError::NoEquilibrium(format!(
+        "Newton did not converge in 60 iterations (largest residual force {:.3e} N or N m)",
+        r.amax()
+    )))
 }
 
 /// Linearise at constant speed `omega` about the static equilibrium.
 pub fn linearize(model: &mut Model, omega: f64) -> Result<Linearization, AnalysisError> {
-    let y = static_equilibrium(model, omega)?;
+    let y = static_equilibrium(model, omega, false)?;
     let dofs = free_dofs(model)?;
     model.set_element_filter(ElementFilter::NoExcitations);
     let (k_el, c_el) = element_jacobians(model, 0.0, &y, &dofs, true);

@@ -78,6 +78,13 @@ pub struct ModalResult {
     /// Node axial positions (m).
     #[serde(skip)]
     pub node_x: Vec<f64>,
+    /// Eigenvalues near zero (|λ| < 1e-6 of the largest): free rigid-body motions, not modes.
+    #[serde(skip)]
+    pub rigid_body_roots: usize,
+    /// Real positive eigenvalues (1/s): divergent, statically unstable motions (buckling,
+    /// negative stiffness). Empty for a stable operating point.
+    #[serde(skip)]
+    pub divergent_roots: Vec<f64>,
 }
 
 fn classify(shape: &[[Complex<f64>; 5]], spin_sign: f64) -> Whirl {
@@ -158,11 +165,24 @@ pub fn modes_of(model: &Model, lin: &Linearization) -> Result<ModalResult, Analy
     let spin_sign = if lin.speed < 0.0 { -1.0 } else { 1.0 };
     let lt = l.transpose();
     let mut modes = Vec::new();
+    let lam_max = (0..n2).map(|k| s.column_vector()[k].norm()).fold(0.0f64, f64::max);
+    let mut rigid_body_roots = 0;
+    let mut divergent_roots = Vec::new();
     for k in 0..n2 {
         let l = s.column_vector()[k];
         let lam = Complex::new(l.re, l.im);
-        if lam.im <= 1e-9 * lam.norm().max(1e-12) {
-            continue; // each oscillating pair once; real (overdamped or rigid) roots are not modes
+        if lam.norm() < 1e-6 * lam_max {
+            rigid_body_roots += 1;
+            continue;
+        }
+        if lam.im.abs() <= 1e-9 * lam.norm() {
+            if lam.re > 0.0 {
+                divergent_roots.push(lam.re);
+            }
+            continue; // real roots (overdamped, divergent) are not oscillating modes
+        }
+        if lam.im < 0.0 {
+            continue; // each oscillating pair once
         }
         // back to physical coordinates: q = L⁻ᵀ p, p = (top half of the eigenvector) / c
         let p_re = DVector::from_fn(nf, |r, _| u[(r, k)].re / c);
@@ -198,7 +218,13 @@ pub fn modes_of(model: &Model, lin: &Linearization) -> Result<ModalResult, Analy
                 }
             }
         }
-        let whirl = classify(&shape, spin_sign);
+        // At standstill forward and backward are the same motion; degenerate pairs come out as
+        // arbitrary mixtures, so only axial modes are labelled there.
+        let whirl = match classify(&shape, spin_sign) {
+            Whirl::Axial => Whirl::Axial,
+            _ if lin.speed == 0.0 => Whirl::Mixed,
+            w => w,
+        };
         modes.push(Mode {
             frequency_hz: lam.im / (2.0 * std::f64::consts::PI),
             damping_ratio: -lam.re / lam.norm(),
@@ -208,7 +234,14 @@ pub fn modes_of(model: &Model, lin: &Linearization) -> Result<ModalResult, Analy
         });
     }
     modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    Ok(ModalResult { speed_rpm: lin.speed * 30.0 / std::f64::consts::PI, modes, nodes: names, node_x: x })
+    Ok(ModalResult {
+        speed_rpm: lin.speed * 30.0 / std::f64::consts::PI,
+        modes,
+        nodes: names,
+        node_x: x,
+        rigid_body_roots: rigid_body_roots / 2,
+        divergent_roots,
+    })
 }
 
 /// Modal analysis at `omega` (rad/s).

@@ -20,7 +20,7 @@ pub struct StaticResult {
 
 /// Static deflection at `omega` (rad/s).
 pub fn static_deflection(model: &mut Model, omega: f64) -> Result<StaticResult, AnalysisError> {
-    let y = static_equilibrium(model, omega)?;
+    let y = static_equilibrium(model, omega, true)?;
     let _ = free_dofs(model)?;
     let (nodes, x) = node_table(model);
     let mut displacement = Vec::new();

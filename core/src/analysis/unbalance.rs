@@ -37,6 +37,11 @@ pub fn unbalance_response(
             names.len().saturating_sub(1)
         ))
     })?;
+    if !model.elements.iter().any(|e| e.is_excitation()) {
+        return Err(AnalysisError::Unsupported(
+            "the scene has no unbalance (or other excitation element): add an `unbalance` element".into(),
+        ));
+    }
     // (flexible body, node within it) of the node-table index
     let mut node_in_flex = node;
     let mut flex = 0;
@@ -48,12 +53,10 @@ pub fn unbalance_response(
         node_in_flex -= f.nodes.len();
     }
     let (mut ys, mut zs) = (Vec::new(), Vec::new());
-    let mut any_excitation = false;
     for &rpm in speeds_rpm {
         let w = rpm * PI / 30.0;
         let lin = linearize(model, w)?;
         let a = harmonic_excitation(model, &lin);
-        any_excitation |= a.iter().any(|c| c.norm() > 0.0);
         let n = lin.dofs.len();
         let h = DMatrix::from_fn(n, n, |i, j| {
             Complex::new(lin.stiffness[(i, j)] - w * w * lin.mass[(i, j)], w * lin.damping[(i, j)])
@@ -71,11 +74,6 @@ pub fn unbalance_response(
         };
         ys.push(find(1));
         zs.push(find(2));
-    }
-    if !any_excitation {
-        return Err(AnalysisError::Unsupported(
-            "the scene has no unbalance (or other excitation element): add an `unbalance` element".into(),
-        ));
     }
     Ok(UnbalanceResponse { node: node_name, speeds_rpm: speeds_rpm.to_vec(), y: ys, z: zs })
 }

@@ -89,7 +89,8 @@ pub struct LinearBearing {
     /// Constant damping (without `table`).
     #[serde(default)]
     pub damping: Coefficients<Damping, AngularDamping>,
-    /// Speed table, linear interpolation, clamped at its ends (replaces stiffness and damping).
+    /// Speed table, linear interpolation in |Ω|, clamped at its ends (replaces stiffness and
+    /// damping). Cross-coupled terms are taken as given for either sense of spin.
     #[serde(default)]
     pub table: Vec<TableRow>,
     /// Speed the table is read at; default the node's body speed.
@@ -191,7 +192,8 @@ impl ForceElement for LinearBearing {
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
         let (target, speed) = self.bound.expect("bound");
         let BodyRef::Node { flex, node } = target else { return };
-        let w = speed.map_or(0.0, |s| ctx.spin(s).speed);
+        // the table is read at |Ω|: coefficients of a reversed spin are those of the same speed
+        let w = speed.map_or(0.0, |s| ctx.spin(s).speed.abs());
         let (k, c) = self.coefficients_at(w);
         let b = node * 5;
         let (q, v) = (&ctx.flex_q(flex)[b..b + 5], &ctx.flex_v(flex)[b..b + 5]);
@@ -206,7 +208,7 @@ impl ForceElement for LinearBearing {
     fn potential_energy(&self, ctx: &Context) -> f64 {
         let (target, speed) = self.bound.expect("bound");
         let BodyRef::Node { flex, node } = target else { return 0.0 };
-        let (k, _) = self.coefficients_at(speed.map_or(0.0, |s| ctx.spin(s).speed));
+        let (k, _) = self.coefficients_at(speed.map_or(0.0, |s| ctx.spin(s).speed.abs()));
         let q = &ctx.flex_q(flex)[node * 5..node * 5 + 5];
         // the symmetric part stores energy; the skew part of cross-coupling does not
         let kyz = 0.5 * (k[3] + k[4]);

@@ -40,8 +40,8 @@ pub struct Placement {
     /// Node index (0-based).
     #[serde(default)]
     pub node: Option<usize>,
-    /// Axial position from the shaft's start; the nearest node is used and must lie within
-    /// 1 µm.
+    /// Axial position x (the frame of the node positions, so the shaft's `start` included);
+    /// the nearest node is used and must lie within 1 µm.
     #[serde(default)]
     pub at: Option<Length>,
 }

@@ -19,6 +19,9 @@ use crate::model::{BuildError, Component, ModelBuilder};
 use crate::units::{AngularDamping, AngularStiffness, Damping, Force, Frequency, Length, Stiffness, Time};
 use serde::{Deserialize, Serialize};
 
+/// Largest number of nodes of one shaft (dense 5n × 5n matrices).
+pub const MAX_NODES: usize = 2000;
+
 /// A uniform stretch of shaft.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -74,7 +77,9 @@ pub struct RotorDamping {
     /// Rayleigh β (C += β K), in s.
     #[serde(default)]
     pub stiffness_proportional: Option<Time>,
-    /// Modal damping ratios of the first modes (the last one applies to all higher modes).
+    /// Modal damping ratios of the first modes, counted by distinct frequency (the two planes
+    /// of a bending mode are one entry; rigid-body modes none); the last ratio applies to all
+    /// higher modes.
     #[serde(default)]
     pub modal: Vec<f64>,
 }
@@ -121,6 +126,8 @@ pub struct AssembledShaft {
     pub mass: DMatrix<f64>,
     /// Stiffness (bending, axial, geometric).
     pub stiffness: DMatrix<f64>,
+    /// The geometric (axial-force) part of `stiffness`.
+    pub geometric: DMatrix<f64>,
     /// Gyroscopic per unit speed.
     pub gyroscopic: DMatrix<f64>,
 }
@@ -193,6 +200,7 @@ impl ShaftComponent {
         let n = x.len() * NODE_DOFS;
         let mut mass = DMatrix::zeros(n, n);
         let mut stiffness = DMatrix::zeros(n, n);
+        let mut geometric = DMatrix::zeros(n, n);
         let mut gyroscopic = DMatrix::zeros(n, n);
         let p = self.axial_force.map_or(0.0, |f| f.value());
         for (e, el) in elements.iter().enumerate() {
@@ -204,6 +212,7 @@ impl ShaftComponent {
             view(&mut mass, &el.mass, 1.0);
             view(&mut stiffness, &el.stiffness, 1.0);
             view(&mut stiffness, &el.axial_force_stiffness, p);
+            view(&mut geometric, &el.axial_force_stiffness, p);
             view(&mut gyroscopic, &el.gyroscopic, 1.0);
         }
         for (i, d) in self.disks.iter().enumerate() {
@@ -221,7 +230,7 @@ impl ShaftComponent {
             gyroscopic[(b + 3, b + 4)] += props.polar;
             gyroscopic[(b + 4, b + 3)] -= props.polar;
         }
-        Ok(AssembledShaft { x, mass, stiffness, gyroscopic })
+        Ok(AssembledShaft { x, mass, stiffness, geometric, gyroscopic })
     }
 
     fn support_name(&self, i: usize, s: &SupportSpec) -> String {
@@ -250,11 +259,24 @@ fn modal_damping(
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
     let phi = linv.transpose() * &eig.eigenvectors; // mass-normalised modes
     let scale = eig.eigenvalues.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    // Rigid-body modes (ω² ≈ 0) get no damping and take no entry of the list. Modes whose
+    // frequencies agree to 1e-6 (the y and z planes of one bending mode) form one group and
+    // share one entry, so the damping stays isotropic whatever basis the eigensolver returns.
     let mut d = DMatrix::zeros(nf, nf);
-    for (rank, &i) in order.iter().enumerate() {
+    let mut rank = 0usize;
+    let mut previous: Option<f64> = None;
+    for &i in &order {
         let w2 = eig.eigenvalues[i];
-        // rigid-body modes (ω ≈ 0) get no damping
-        let w = if w2 > 1e-10 * scale { w2.sqrt() } else { 0.0 };
+        if w2 <= 1e-12 * scale {
+            continue;
+        }
+        let w = w2.sqrt();
+        if let Some(p) = previous
+            && (w - p).abs() > 1e-6 * w
+        {
+            rank += 1;
+        }
+        previous = Some(w);
         let zeta = ratios.get(rank).or(ratios.last()).copied().unwrap_or(0.0);
         d[(i, i)] = 2.0 * zeta * w;
     }
@@ -330,7 +352,8 @@ impl Component for ShaftComponent {
                 damping += &asm.mass * a.value();
             }
             if let Some(bk) = d.stiffness_proportional {
-                damping += &asm.stiffness * bk.value();
+                // proportional to the elastic stiffness: an axial force must not change damping
+                damping += (&asm.stiffness - &asm.geometric) * bk.value();
             }
             if d.modal.iter().any(|z| !(0.0..1.0).contains(z)) {
                 return Err(BuildError::at("damping.modal", "modal damping ratios must lie in [0, 1)"));
