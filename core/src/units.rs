@@ -435,6 +435,8 @@ kinds! {
     DensityKind, Density, Dimension::new(1, -3, 0, 0), "a density", "7800 kg/m^3", "kg/m^3";
     /// Moment of inertia (kg m²).
     InertiaKind, Inertia, Dimension::new(1, 2, 0, 0), "a moment of inertia", "3.1e-4 kg m^2", "kg m^2";
+    /// Pressure–viscosity coefficient α_p of the Barus law η = η0 e^(α_p p) (1/Pa).
+    PressureViscosityKind, PressureViscosity, Dimension::new(-1, 1, 2, 0), "a pressure-viscosity coefficient", "1.28e-8 1/Pa", "1/Pa";
     /// Mass times eccentricity (kg m), for unbalance.
     MassLengthKind, MassLength, Dimension::new(1, 1, 0, 0), "a mass times a length", "25 g mm", "kg m";
 }

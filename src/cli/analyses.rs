@@ -12,7 +12,12 @@ use std::path::{Path, PathBuf};
 /// Parse "5400rpm" / "5400 rpm" / "90 rev/s" into rpm.
 pub fn parse_speed(s: &str) -> Result<f64> {
     let w = AngularVelocity::parse(s).map_err(|e| anyhow::anyhow!("speed `{s}`: {e}"))?;
-    Ok(w.value() * 30.0 / std::f64::consts::PI)
+    Ok(clean_rpm(w.value() * 30.0 / std::f64::consts::PI))
+}
+
+/// Undo the rounding of rpm → rad/s → rpm (5400.000000000001 → 5400) at 1e-9 rpm.
+fn clean_rpm(rpm: f64) -> f64 {
+    (rpm * 1e9).round() / 1e9
 }
 
 /// Parse a speed range `START:STOP:STEP UNIT` (e.g. `0:10000:100rpm`) into speeds in rpm.
@@ -45,7 +50,7 @@ pub fn parse_speed_range(s: &str) -> Result<Vec<f64>> {
         bail!("speed range `{s}` has {n} speeds; at most 100000");
     }
     let to_rpm = 30.0 / std::f64::consts::PI;
-    Ok((0..n).map(|i| (lo + i as f64 * step) * to_rpm).collect())
+    Ok((0..n).map(|i| clean_rpm((lo + i as f64 * step) * to_rpm)).collect())
 }
 
 fn model_of(scene: &Path, set: &[String]) -> Result<Model> {

@@ -2,6 +2,7 @@
 //! `unbalance`, `static`, plus `info`.
 
 pub mod analyses;
+pub mod quasistatic;
 
 use anyhow::{Context as _, Result, bail};
 use clap::{Parser, Subcommand};
@@ -143,6 +144,27 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
+    /// Jones–Harris quasi-static equilibrium of the scene's ball bearings at speed.
+    ///
+    /// Solves each `angular_contact_ball_bearing` at its `quasistatic` loads/displacements. With
+    /// --json prints {"bearings": [{"name", "ring_displacement": {...}, "stiffness": 5×5,
+    /// "cage_speed_rad_s", "balls": [...]}]}.
+    Quasistatic {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Only this bearing (its component name).
+        #[arg(long)]
+        bearing: Option<String>,
+        /// Shaft speed, e.g. 5400rpm (default: the bearing's `quasistatic.speed`, else its shaft's).
+        #[arg(long)]
+        speed: Option<String>,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Override a scene value (see `run --help`).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
     /// List a scene's bodies, nodes (with positions), elements and channels.
     Info {
         /// Scene file (TOML).
@@ -239,6 +261,10 @@ pub fn main() -> ExitCode {
         }
         Command::Static { scene, speed, json, out, set } => {
             analyses::statics(&scene, &speed, json, out.as_deref(), &set).map(|_| ExitCode::SUCCESS)
+        }
+        Command::Quasistatic { scene, bearing, speed, json, set } => {
+            quasistatic::quasistatic(&scene, bearing.as_deref(), speed.as_deref(), json, &set)
+                .map(|_| ExitCode::SUCCESS)
         }
         Command::Info { scene, set } => analyses::info(&scene, &set).map(|_| ExitCode::SUCCESS),
     };

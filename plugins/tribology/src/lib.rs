@@ -2,4 +2,22 @@
 //! rolling-element plugin and by user crates that bring their own laws.
 //!
 //! - [`hertz`]: Hertz point contact (exact and closed forms), contacts in series, line contact.
+//! - [`ehl`]: Hamrock–Dowson EHL film thickness (physics-notes §4.1) with optional starvation and
+//!   inlet-heating factors; the [`ehl::FilmThickness`] law trait.
+//! - [`traction`]: the [`traction::TractionLaw`] trait and its built-ins (ADORE-type curves in
+//!   slip speed and slide-to-roll ratio, regularised Coulomb, Eyring with a limiting shear
+//!   stress), physics-notes §4.2.
+//! - [`hydro`]: cage hydrodynamics, the Brewe–Hamrock ball–pocket force
+//!   ([`hydro::PocketHydrodynamics`], notes §5.1) and the short journal bearing of the guide land
+//!   ([`hydro::LandHydrodynamics`], closed-form π-film and numerical integration, notes §5.2).
+//! - [`quantities`]: unit kinds the laws need beyond `raceway_core::units` (1/Pa, s²/m²).
+//!
+//! Every law is a `#[typetag::serde(tag = "type")]` trait object, so a scene names it by its
+//! tag (`traction = { type = "adore", slip_at_max = "1 m/s" }`) and a crate outside this one
+//! can add its own impl. Parameters are written with units; a bare number where a unit belongs
+//! and an unknown key are errors.
+pub mod ehl;
 pub mod hertz;
+pub mod hydro;
+pub mod quantities;
+pub mod traction;
