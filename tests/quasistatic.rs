@@ -176,7 +176,7 @@ fn spring_element_on_a_shaft_carries_the_rotor() {
         .map(|b| {
             let c = &b.component;
             let mut m = SpringModel::new(&c.geometry().unwrap(), c.thrust_direction.sense());
-            m.preload_shift = 33.58e-6;
+            m.preload_shift = c.spring.preload_shift.map_or(0.0, |l| l.value());
             let node: usize = c.node.as_ref().unwrap().trim_start_matches("rotor.n").parse().unwrap();
             (node, m)
         })

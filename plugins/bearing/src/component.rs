@@ -143,7 +143,8 @@ pub struct SpringOptions {
     /// Contact damping c of each loaded ball, force c δ̇_j along its contact line.
     #[serde(default)]
     pub damping: Option<Damping>,
-    /// Speed the cage turns with (default: the node's body speed).
+    /// Shaft (inner-ring) speed that drives the cage, ω_c = ω_s (1 − γ0)/2 (default: the node's
+    /// body speed). Not the cage speed itself.
     #[serde(default)]
     pub speed: Option<SpeedProfile>,
     /// Axial preload by displacement: the inner ring's mounting shift in the thrust direction

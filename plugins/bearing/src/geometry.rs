@@ -375,11 +375,14 @@ impl BearingGeometry {
                 ),
             ));
         }
-        if !(guide >= 0.0 && guide.is_finite()) {
-            return Err(err("cage.guide_clearance", "must not be negative"));
+        if !(guide > 0.0 && guide.is_finite()) {
+            return Err(err(
+                "cage.guide_clearance",
+                "must be positive: the cage needs room to run on its land",
+            ));
         }
-        if !(pocket >= 0.0 && pocket < d) {
-            return Err(err("cage.pocket_clearance", "must lie in [0, D): pockets are D + clearance across"));
+        if !(pocket > 0.0 && pocket < d) {
+            return Err(err("cage.pocket_clearance", "must lie in (0, D): pockets are D + clearance across"));
         }
         let pocket_d = d + pocket;
         let chord = dm * (PI / z as f64).sin();

@@ -103,7 +103,10 @@ impl SpringModel {
             let a2 = self.a0_loaded * ca0 + dr;
             let a = a1.hypot(a2);
             let delta = a - self.a0;
-            if delta > 0.0 && a > 0.0 {
+            // An angular-contact bearing carries thrust one way only: a contact line turned past
+            // zero angle (a1 ≤ 0, beyond the axial play) meets the relieved shoulder, not the
+            // groove, and carries nothing (as the Jones–Harris solver refuses reverse thrust).
+            if delta > 0.0 && a > 0.0 && a1 > 0.0 {
                 let (sa, ca) = (a1 / a, a2 / a);
                 let root = delta.sqrt();
                 let load = self.k_n * delta * root;
@@ -229,5 +232,50 @@ mod tests {
         let fm = mirrored.evaluate(&[-20e-6, 0.0, 0.0, 0.0, 0.0], 0.0).force;
         let fp = m.evaluate(&[20e-6, 0.0, 0.0, 0.0, 0.0], 0.0).force;
         assert!(fp[0] < 0.0 && (fm[0] + fp[0]).abs() < 1e-9 * fp[0].abs());
+    }
+
+    /// Review finding: the x-mirror of a bearing (thrust sense s → −s) must mirror its whole
+    /// reaction, tilt terms included: with q' = (−u_x, u_y, u_z, −θ_y, −θ_z) the reaction is
+    /// F' = (−F_x, F_y, F_z, −M_y, −M_z). And the pressure centre of the radial–tilt coupling
+    /// lies on the thrust side: K_yθz / K_yy ≈ −s ℜ_i tan α (≈ 10.6 mm here, 20 % for α loaded).
+    #[test]
+    fn x_mirror_mirrors_every_component_and_the_pressure_centre() {
+        let plus = SpringModel::new(&table2(12, 65.004), 1.0);
+        let minus = SpringModel::new(&table2(12, 65.004), -1.0);
+        let q = [30e-6, 4e-6, -2e-6, 2e-5, -3e-5];
+        let qm = [-q[0], q[1], q[2], -q[3], -q[4]];
+        for cage in [0.0, 0.2] {
+            let f = plus.evaluate(&q, cage).force;
+            let g = minus.evaluate(&qm, cage).force;
+            let expect = [-f[0], f[1], f[2], -f[3], -f[4]];
+            for i in 0..5 {
+                assert!(
+                    (g[i] - expect[i]).abs() < 1e-9 * f[0].abs(),
+                    "component {i}: {} vs {}",
+                    g[i],
+                    expect[i]
+                );
+            }
+        }
+        for (m, s) in [(&plus, 1.0), (&minus, -1.0)] {
+            let k = m.evaluate(&[s * 33.58e-6, 0.0, 0.0, 0.0, 0.0], 0.0).stiffness;
+            let a = k[1][4] / k[1][1];
+            let expected = -s * m.r_inner * 18f64.to_radians().tan();
+            assert!(
+                a.signum() == expected.signum() && (a - expected).abs() < 0.2 * expected.abs(),
+                "s = {s}: {a} vs {expected}"
+            );
+        }
+    }
+
+    /// Review finding: an angular-contact bearing carries thrust one way only; pushed past its
+    /// axial play the other way it carries nothing (the contact line would turn past 0°).
+    #[test]
+    fn reverse_thrust_beyond_the_play_carries_nothing() {
+        let m = SpringModel::new(&table2(12, 65.004), 1.0);
+        for u in [-300e-6, -330e-6, -400e-6] {
+            let f = m.evaluate(&[u, 0.0, 0.0, 0.0, 0.0], 0.0).force;
+            assert!(f.iter().all(|v| *v == 0.0), "u_x = {u}: {f:?}");
+        }
     }
 }
