@@ -939,18 +939,18 @@ mod tests {
         assert!((s.reaction[0] + 590.0).abs() < 1e-6 * 590.0);
     }
 
-    /// Full-circle grooves (no shoulders, notes §2.1 geometry): under a pure radial load the
-    /// ring slides axially by −A0 sin α0 until the contact angles vanish (1e-6 rad) and the
-    /// radial load is carried as in a deep-groove bearing; with no load the ring stays at zero
-    /// displacement with the balls just touching.
+    /// An angular-contact bearing carries thrust one way only (contacts turned past 0° carry
+    /// nothing): a pure radial load with the ring free axially is refused with a message asking
+    /// for an axial load; with no load the ring stays at zero displacement, balls just touching.
     #[test]
     fn pure_radial_load_and_no_load() {
         let jh = left(JonesHarrisOptions::default());
-        let s = jh.solve(&radial_axial(0.0, 500.0, 0.0, 0.0)).unwrap();
-        assert!((s.reaction[1] + 500.0).abs() < 1e-6 * 500.0);
-        let g = &jh.geometry;
-        assert!((s.ring_displacement[0] + g.centre_distance * g.free_contact_angle.sin()).abs() < 1e-9);
-        assert!(s.balls.iter().all(|b| b.contact_angle_inner.abs() < 1e-6));
+        // A single angular-contact bearing under a pure radial load and free axially has no
+        // equilibrium: its contacts induce thrust that only an axial reaction can take (past
+        // the axial play the contact lines would turn through 0°, onto the relieved shoulder,
+        // which carries nothing). It must say so, not slide to a deep-groove state.
+        let err = jh.solve(&radial_axial(0.0, 500.0, 0.0, 0.0)).unwrap_err().to_string();
+        assert!(err.contains("axial load"), "{err}");
         let s = jh.solve(&Operating::axial(0.0, 0.0)).unwrap();
         assert!(s.ring_displacement.iter().all(|q| q.abs() < 1e-12), "{:?}", s.ring_displacement);
         assert!(s.balls.iter().all(|b| b.load_inner < 1e-9 && b.load_outer < 1e-9));
