@@ -3,6 +3,9 @@
 
 mod common;
 
+// Register the bearing plugin's components in this test binary (typetag).
+use raceway_bearing as _;
+
 use raceway_core::analysis::{Whirl, campbell, modal, static_deflection, unbalance_response};
 use raceway_core::scene::LoadedScene;
 use std::f64::consts::PI;
@@ -553,4 +556,40 @@ fn newton_converges_when_the_residual_is_at_rounding_level() {
     let base = lateral_frequencies(&pinned_shaft(1.0, 0.02, 10, "cowper"), 0.0)[0];
     let with_ring = lateral_frequencies(&text, 0.0)[0];
     assert!(with_ring > 1.5 * base, "the preloaded ring must stiffen the shaft: {with_ring} vs {base} Hz");
+}
+
+#[test]
+fn a_run_can_start_from_the_static_equilibrium() {
+    // Review finding: started undeformed, the preloaded rotor on its ball-bearing springs rings
+    // axially (the 565 Hz axial mode is almost undamped); started from the static equilibrium
+    // (`simulation.initial_state = "static_equilibrium"`) the bearing force stays at its
+    // 1180 N preload. Tolerances: within 1 % of 1180 N and steady to 0.1 N over 5 ms, against
+    // a swing of more than 20 N from the undeformed start.
+    let path = format!("{}/scenes/rotor-table2-ball-bearings.toml", env!("CARGO_MANIFEST_DIR"));
+    let swing = |initial: &str| {
+        let o = [
+            raceway_core::scene::Override::parse(&format!("simulation.initial_state={initial}")).unwrap(),
+            raceway_core::scene::Override::parse("simulation.duration=\"5 ms\"").unwrap(),
+            raceway_core::scene::Override::parse("output.channels=[\"left.force.x\"]").unwrap(),
+        ];
+        let s = LoadedScene::from_file(std::path::Path::new(&path), &o).unwrap_or_else(|e| panic!("{e}"));
+        let dir = tempfile::tempdir().unwrap();
+        raceway_core::sim::run(
+            &s,
+            raceway_core::sim::RunOptions { out_dir: dir.path().into(), duration: None, progress: None },
+        )
+        .unwrap();
+        let (rows, cols, data) = raceway_core::record::read_npy(&dir.path().join("channels.npy")).unwrap();
+        let f: Vec<f64> = (0..rows).map(|r| data[r * cols + 1]).collect();
+        let (lo, hi) = f.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(*v), a.1.max(*v)));
+        (f[0], hi - lo)
+    };
+    let (f0, steady) = swing("\"static_equilibrium\"");
+    let (_, ringing) = swing("\"as_given\"");
+    eprintln!(
+        "measured: left bearing axial force {f0:.2} N, swing {steady:.3e} N from equilibrium, {ringing:.1} N undeformed"
+    );
+    assert!((f0.abs() - 1180.0).abs() < 0.01 * 1180.0, "{f0}");
+    assert!(steady < 0.1, "{steady}");
+    assert!(ringing > 20.0, "{ringing}");
 }

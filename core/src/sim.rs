@@ -150,7 +150,22 @@ pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError
     )
     .map_err(io_err(&dir))?;
 
-    let y0 = model.initial_state();
+    let y0 = match sim.initial_state {
+        crate::scene::InitialState::AsGiven => model.initial_state(),
+        crate::scene::InitialState::StaticEquilibrium => {
+            // the analysis sets every speed profile constant: keep the scene's and restore them
+            let speeds = model.structure.speeds.clone();
+            let w0 = speeds.first().map_or(0.0, |p| p.at(0.0).speed);
+            let y = crate::analysis::static_equilibrium(&mut model, w0, false).map_err(|e| {
+                scene.error(
+                    "simulation.initial_state",
+                    format!("cannot start from the static equilibrium: {e}"),
+                )
+            });
+            model.structure.speeds = speeds;
+            y?
+        }
+    };
     let started = Instant::now();
     let names = model.structure.layout.names.clone();
     let units = model.structure.layout.units.clone();

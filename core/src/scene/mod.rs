@@ -147,6 +147,18 @@ impl Default for Limits {
     }
 }
 
+/// Where a run starts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InitialState {
+    /// Every body's initial conditions as the scene gives them (flexible bodies at rest, undeformed).
+    #[default]
+    AsGiven,
+    /// Flexible bodies at their static equilibrium at the speed of t = 0 (gravity, preloads,
+    /// constant loads; excitations left out), at rest. Rigid bodies are not supported here.
+    StaticEquilibrium,
+}
+
 /// `[simulation]`: how long and how to integrate.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -174,6 +186,9 @@ pub struct SimulationOptions {
     /// Blow-up limits.
     #[serde(default)]
     pub limits: Limits,
+    /// Where the run starts: "as_given" (default) or "static_equilibrium".
+    #[serde(default)]
+    pub initial_state: InitialState,
 }
 
 fn default_rate() -> Frequency {
@@ -557,6 +572,7 @@ impl SimulationOptions {
             max_step: None,
             min_step: None,
             limits: Limits::default(),
+            initial_state: InitialState::AsGiven,
         }
     }
 }
