@@ -219,13 +219,7 @@ impl ForceElement for LinearBearing {
             + k[5] * (q[3] * q[3] + q[4] * q[4]))
     }
     fn signals(&self) -> Vec<SignalSpec> {
-        vec![
-            SignalSpec::new("force.x", "N"),
-            SignalSpec::new("force.y", "N"),
-            SignalSpec::new("force.z", "N"),
-            SignalSpec::new("moment.y", "N m"),
-            SignalSpec::new("moment.z", "N m"),
-        ]
+        SignalSpec::node_load()
     }
     fn write_signals(&self, out: &mut [f64]) {
         out[..5].copy_from_slice(&self.last);

@@ -37,6 +37,18 @@ impl SignalSpec {
     pub fn new(name: impl Into<String>, unit: impl Into<String>) -> Self {
         SignalSpec { name: name.into(), unit: unit.into() }
     }
+
+    /// The signals of a load on a flexible-body node, in the node's DOF order: `force.{x,y,z}`
+    /// and `moment.{y,z}` (there is no torsion DOF), for bearing-like elements.
+    pub fn node_load() -> Vec<SignalSpec> {
+        vec![
+            SignalSpec::new("force.x", "N"),
+            SignalSpec::new("force.y", "N"),
+            SignalSpec::new("force.z", "N"),
+            SignalSpec::new("moment.y", "N m"),
+            SignalSpec::new("moment.z", "N m"),
+        ]
+    }
 }
 
 /// A force element.

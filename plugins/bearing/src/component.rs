@@ -412,13 +412,7 @@ impl ForceElement for BallBearingSpring {
         b.model.energy(&[qs[0], qs[1], qs[2], qs[3], qs[4]], cage)
     }
     fn signals(&self) -> Vec<SignalSpec> {
-        vec![
-            SignalSpec::new("force.x", "N"),
-            SignalSpec::new("force.y", "N"),
-            SignalSpec::new("force.z", "N"),
-            SignalSpec::new("moment.y", "N m"),
-            SignalSpec::new("moment.z", "N m"),
-        ]
+        SignalSpec::node_load()
     }
     fn write_signals(&self, out: &mut [f64]) {
         out[..5].copy_from_slice(&self.last);
