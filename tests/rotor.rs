@@ -593,3 +593,42 @@ fn a_run_can_start_from_the_static_equilibrium() {
     assert!(steady < 0.1, "{steady}");
     assert!(ringing > 20.0, "{ringing}");
 }
+
+#[test]
+fn hollow_and_stepped_sections() {
+    // Hollow: a slender pinned tube (OD 40, ID 30 mm, L = 2 m, shear off) against
+    // Euler–Bernoulli with the tube's A and I, first mode within 0.5 %. Stepped: a shaft written
+    // as two equal-diameter segments (8 + 12 elements) must give exactly the frequencies of the
+    // single-segment mesh with the same nodes (20 equal elements), and a real step (half of it
+    // at Ø30 mm) must lie between the uniform Ø20 and Ø30 shafts.
+    let (l, od, id): (f64, f64, f64) = (2.0, 0.04, 0.03);
+    let tube = pinned_shaft(l, od, 20, "none").replace(
+        &format!("outer_diameter = \"{od} m\""),
+        &format!("outer_diameter = \"{od} m\", inner_diameter = \"{id} m\""),
+    );
+    assert!(tube.contains("inner_diameter"), "test bug");
+    let f = lateral_frequencies(&tube, 0.0)[0];
+    let (a, i) = (PI / 4.0 * (od * od - id * id), PI / 64.0 * (od.powi(4) - id.powi(4)));
+    let exact = (PI / l).powi(2) * (E * i / (RHO * a)).sqrt() / (2.0 * PI);
+    eprintln!("measured: hollow tube first mode {f:.4} Hz vs Euler–Bernoulli {exact:.4} Hz");
+    assert!((f - exact).abs() / exact < 5e-3);
+    let one = lateral_frequencies(&pinned_shaft(1.0, 0.02, 20, "cowper"), 0.0);
+    let two_segments = pinned_shaft(1.0, 0.02, 20, "cowper").replace(
+        "segments = [{ length = \"1 m\", outer_diameter = \"0.02 m\", elements = 20 }]",
+        "segments = [{ length = \"0.4 m\", outer_diameter = \"0.02 m\", elements = 8 }, { length = \"0.6 m\", outer_diameter = \"0.02 m\", elements = 12 }]",
+    );
+    assert!(two_segments.contains("0.4 m"), "test bug");
+    let two = lateral_frequencies(&two_segments, 0.0);
+    for k in 0..3 {
+        assert!((one[k] - two[k]).abs() < 1e-9 * one[k], "{} vs {}", one[k], two[k]);
+    }
+    let stepped = two_segments.replacen(
+        "outer_diameter = \"0.02 m\", elements = 12",
+        "outer_diameter = \"0.03 m\", elements = 12",
+        1,
+    );
+    let fs = lateral_frequencies(&stepped, 0.0)[0];
+    let f30 = lateral_frequencies(&pinned_shaft(1.0, 0.03, 20, "cowper"), 0.0)[0];
+    eprintln!("measured: stepped shaft {fs:.3} Hz between Ø20 {:.3} and Ø30 {f30:.3} Hz", one[0]);
+    assert!(fs > one[0] && fs < f30, "{} < {fs} < {f30}", one[0]);
+}
