@@ -112,19 +112,20 @@ fn forces(model: &mut Model, t: f64, y: &[f64], dofs: &[Dof], out: &mut DVector<
 
 /// The bodies' internal (K, C_int) on the free DOFs.
 fn internal(model: &mut Model, t: f64, dofs: &[Dof]) -> (DMatrix<f64>, DMatrix<f64>) {
-    let n = dofs.len();
     let mats: Vec<_> = (0..model.structure.flex.len()).map(|i| model.internal_matrices(t, i)).collect();
-    let pick = |which: usize| {
-        DMatrix::from_fn(n, n, |i, j| {
-            let (a, b) = (&dofs[i], &dofs[j]);
-            if a.flex != b.flex {
-                return 0.0;
-            }
-            let m = if which == 0 { &mats[a.flex].0 } else { &mats[a.flex].1 };
-            m[(a.node * NODE_DOFS + a.component, b.node * NODE_DOFS + b.component)]
-        })
-    };
-    (pick(0), pick(1))
+    (restrict(dofs, |f| &mats[f].0), restrict(dofs, |f| &mats[f].1))
+}
+
+/// A matrix on the free DOFs, from per-flexible-body matrices (bodies do not couple).
+fn restrict<'a>(dofs: &[Dof], of_body: impl Fn(usize) -> &'a DMatrix<f64>) -> DMatrix<f64> {
+    let n = dofs.len();
+    DMatrix::from_fn(n, n, |i, j| {
+        let (a, b) = (&dofs[i], &dofs[j]);
+        if a.flex != b.flex {
+            return 0.0;
+        }
+        of_body(a.flex)[(a.node * NODE_DOFS + a.component, b.node * NODE_DOFS + b.component)]
+    })
 }
 
 /// The element part of K_eff (−∂f_el/∂q), and of C_eff (−∂f_el/∂q̇) when `rates`.
@@ -162,15 +163,7 @@ fn element_jacobians(
 
 /// Mass matrix on the free DOFs.
 fn free_mass(model: &Model, dofs: &[Dof]) -> DMatrix<f64> {
-    let n = dofs.len();
-    DMatrix::from_fn(n, n, |i, j| {
-        let (a, b) = (&dofs[i], &dofs[j]);
-        if a.flex != b.flex {
-            return 0.0;
-        }
-        model.structure.flex[a.flex].mass
-            [(a.node * NODE_DOFS + a.component, b.node * NODE_DOFS + b.component)]
-    })
+    restrict(dofs, |f| &model.structure.flex[f].mass)
 }
 
 /// Names a free motion: the DOF where a null vector of the stiffness is largest.
