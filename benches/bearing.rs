@@ -1,13 +1,36 @@
-//! Bearing benchmarks (issue 4 targets): one Jones–Harris solve of the paper's 15-ball Table-2
-//! right bearing at speed (1180 N axial, 10000 rpm, outer control; target < 5 ms) and one
-//! evaluation of the 5-DOF spring of notes §3.1 with its analytic stiffness (target < 2 µs).
+//! Bearing benchmarks.
+//!
+//! - Issue 4 targets: one Jones–Harris solve of the paper's 15-ball Table-2 right bearing at
+//!   speed (1180 N axial, 10000 rpm, outer control; target < 5 ms) and one evaluation of the
+//!   5-DOF spring of notes §3.1 with its analytic stiffness (target < 2 µs).
+//! - `broad_phase/{brute_force,bvh}/{12,15}_balls/{contact,film}`: one ball–pocket broad-phase
+//!   call (`PocketCandidates::candidates_at`) for the Table-2 left (12 balls, pitch 65.004 mm) and
+//!   right (15 balls, pitch 70.004 mm) bearings, balls spread inside their pockets (some within
+//!   σ of the wall), the cage displaced and turned; `contact` is the reach σ of a contact-only
+//!   pocket, `film` the infinite reach of a pocket film law (every ball a candidate).
+//! - `dynamic_bearing/rhs_axial_preload`: one `Model::rhs` of `scenes/bearing-axial-preload.toml`
+//!   (12 balls, cage, shaft; throughput counted in balls), and a printed line per bearing and per
+//!   ball.
+//! - A printed line (not a criterion bench, it takes seconds): simulated ms per wall second of
+//!   that scene, integrating its first 1 ms with its own integrator settings.
+//!
+//! Run `cargo bench --bench bearing` (add `-- --quick` for a short run, and a name filter such as
+//! `broad_phase` to run a part).
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use raceway_bearing as _; // typetag registration of the plugin's components and elements
+use raceway_bearing::broad_phase::{BroadPhase, PocketCandidates};
 use raceway_bearing::geometry::{BearingGeometry, GeometrySpec};
 use raceway_bearing::{JonesHarris, JonesHarrisOptions, Operating, SpringModel};
+use raceway_core::math::{Quat, Vec3};
+use raceway_core::model::Model;
+use raceway_core::scene::{InitialState, LoadedScene};
+use raceway_core::sim::make_integrator;
 use raceway_core::units::{Angle, Length};
 use raceway_tribology::hertz::HertzMethod;
+use std::f64::consts::PI;
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 fn right_bearing() -> BearingGeometry {
     let spec = GeometrySpec {
@@ -36,5 +59,133 @@ fn bearing(c: &mut Criterion) {
     });
 }
 
+/// Pocket centres (cage frame) as the ball–pocket element lays them out, ball centres (inertial)
+/// spread inside their pockets, and the cage pose.
+fn pockets(
+    z: usize,
+    pitch_diameter: f64,
+    half_clearance: f64,
+    sigma: f64,
+) -> (Vec<Vec3>, Vec<Vec3>, Quat, Vec3) {
+    let rotation = Quat::from_scaled_axis(Vec3::new(0.7, 2e-4, -1e-4));
+    let position = Vec3::new(2e-5, -5e-5, 3e-5);
+    let mut centres = Vec::with_capacity(z);
+    let mut balls = Vec::with_capacity(z);
+    for j in 0..z {
+        let (s, c) = (2.0 * PI * j as f64 / z as f64).sin_cos();
+        let centre = Vec3::new(0.0, 0.5 * pitch_diameter * c, 0.5 * pitch_diameter * s);
+        let (tangent, radial) = (Vec3::new(0.0, -s, c), Vec3::new(0.0, c, s));
+        // every third ball within σ of its wall, the others at 10 %…90 % of the clearance
+        let h = if j % 3 == 0 { 0.5 * sigma } else { half_clearance * (0.1 + 0.8 * (j as f64 / z as f64)) };
+        let (rho, phi) = (half_clearance - h, 1.3 * j as f64);
+        let local = centre + Vec3::x() * (rho * phi.cos()) + tangent * (rho * phi.sin()) + radial * 1e-5;
+        centres.push(centre);
+        balls.push(position + rotation * local);
+    }
+    (centres, balls, rotation, position)
+}
+
+fn broad_phase(c: &mut Criterion) {
+    let (d, half_clearance, sigma) = (12.3e-3, 0.1e-3, 0.1414e-6);
+    let mut g = c.benchmark_group("broad_phase");
+    for (z, pitch) in [(12, 65.004e-3), (15, 70.004e-3)] {
+        let (centres, balls, q, r) = pockets(z, pitch, half_clearance, sigma);
+        for (kind, label) in [(BroadPhase::BruteForce, "brute_force"), (BroadPhase::Bvh, "bvh")] {
+            let mut pc = PocketCandidates::new(kind, &centres, d, half_clearance);
+            let mut out = Vec::with_capacity(z);
+            for (reach, case) in [(sigma, "contact"), (f64::INFINITY, "film")] {
+                pc.set_reach(reach);
+                g.bench_function(BenchmarkId::new(label, format!("{z}_balls/{case}")), |b| {
+                    b.iter(|| {
+                        out.clear();
+                        pc.candidates_at(black_box(&balls), black_box(&q), black_box(&r), &mut out);
+                        black_box(&out);
+                    })
+                });
+            }
+        }
+    }
+    g.finish();
+}
+
+const BALLS: u64 = 12;
+
+fn axial_preload() -> (LoadedScene, Model, Vec<f64>) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/bearing-axial-preload.toml");
+    let scene = LoadedScene::from_file(std::path::Path::new(path), &[]).unwrap_or_else(|e| panic!("{e}"));
+    let model = scene.build().unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        matches!(scene.scene.simulation.initial_state, InitialState::AsGiven),
+        "the bench starts from the scene's initial state"
+    );
+    let y0 = model.initial_state();
+    (scene, model, y0)
+}
+
+fn dynamic_bearing(c: &mut Criterion) {
+    let (scene, mut model, y0) = axial_preload();
+    let mut dy = vec![0.0; y0.len()];
+
+    // per bearing and per ball, once, by a plain timed loop
+    let n = 2000;
+    for _ in 0..100 {
+        model.rhs(0.0, &y0, &mut dy);
+    }
+    let start = Instant::now();
+    for _ in 0..n {
+        model.rhs(black_box(0.0), black_box(&y0), &mut dy);
+        black_box(&dy);
+    }
+    let per = start.elapsed().as_secs_f64() / n as f64;
+    eprintln!(
+        "rhs bearing-axial-preload: {:.2} µs per bearing ({BALLS} balls), {:.2} µs per ball",
+        per * 1e6,
+        per * 1e6 / BALLS as f64
+    );
+
+    let mut g = c.benchmark_group("dynamic_bearing");
+    g.throughput(Throughput::Elements(BALLS));
+    g.bench_function("rhs_axial_preload", |b| {
+        b.iter(|| {
+            model.rhs(black_box(0.0), black_box(&y0), &mut dy);
+            black_box(&dy);
+        })
+    });
+    g.finish();
+
+    // simulated time per wall second over the first millisecond, the scene's own settings
+    // (three runs from the initial state; the median is printed)
+    let t_end = 1e-3_f64.min(scene.scene.simulation.duration.value());
+    let mut walls = Vec::with_capacity(3);
+    for _ in 0..3 {
+        let (_, mut model, y0) = axial_preload();
+        let start = Instant::now();
+        let mut integ = make_integrator(&mut model, &scene.scene.simulation, &y0).expect("start");
+        while integ.t() < t_end {
+            integ.step(&mut model, t_end).unwrap_or_else(|e| panic!("{e}"));
+        }
+        walls.push((start.elapsed().as_secs_f64(), integ.stats()));
+    }
+    walls.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (wall, s) = walls[1];
+    eprintln!(
+        "integrate bearing-axial-preload 0..{:.1} ms: {:.3} s wall (median of 3), {:.1} simulated ms per wall s \
+         ({} steps, {} rejected, {} rhs, mean h {:.3e} s, {:.2} µs per rhs incl. integrator)",
+        t_end * 1e3,
+        wall,
+        t_end * 1e3 / wall,
+        s.steps,
+        s.rejected,
+        s.rhs_evaluations,
+        t_end / s.steps as f64,
+        wall / s.rhs_evaluations as f64 * 1e6
+    );
+}
+
 criterion_group!(benches, bearing);
-criterion_main!(benches);
+criterion_group! {
+    name = dynamic;
+    config = Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
+    targets = broad_phase, dynamic_bearing
+}
+criterion_main!(benches, dynamic);

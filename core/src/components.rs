@@ -184,17 +184,11 @@ pub struct AttachedBodyComponent {
 impl Component for AttachedBodyComponent {
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         let host = b.structure().find(&self.host).ok_or_else(|| {
-            let nodes: Vec<String> = b
-                .structure()
-                .flex
-                .iter()
-                .flat_map(|f| f.nodes.iter().map(move |n| format!("`{}.{}`", f.name, n.name)))
-                .take(12)
-                .collect();
-            let hint = if nodes.is_empty() {
-                "no flexible body is defined before this component: list the host body first".to_string()
-            } else {
-                format!("nodes are written `body.node`, e.g. {}", nodes.join(", "))
+            let hint = match b.structure().node_names_hint(12) {
+                None => {
+                    "no flexible body is defined before this component: list the host body first".to_string()
+                }
+                Some(nodes) => format!("nodes are written `body.node`, e.g. {nodes}"),
             };
             BuildError::at("host", format!("no node named `{}`: {hint}", self.host))
         })?;
@@ -207,6 +201,85 @@ impl Component for AttachedBodyComponent {
             self.diametral_inertia.value(),
             speed,
         )?;
+        Ok(())
+    }
+}
+
+/// A rigid shaft: one node `<name>.n0` carrying the shaft's mass and diametral inertia on its
+/// five DOFs (u_x, u_y, u_z, θ_y, θ_z), its polar inertia spinning at `speed` (gyroscopic), and
+/// no stiffness. It is a one-node flexible body, so anything that sits on a rotor node (an
+/// inner ring, a bearing, a point force, a spring to ground) sits on it too. `fixed` holds
+/// chosen DOFs at zero (e.g. `["u_y", "u_z", "theta_y", "theta_z"]` for a shaft guided
+/// elsewhere).
+///
+/// ```toml
+/// [[component]]
+/// type = "rigid_shaft"
+/// name = "shaft"
+/// mass = "2 kg"
+/// polar_inertia = "6e-4 kg m^2"
+/// diametral_inertia = "4e-3 kg m^2"
+/// speed = "10000 rpm"
+/// ```
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RigidShaftComponent {
+    /// Unique name; the node is `<name>.n0`.
+    pub name: String,
+    /// Mass.
+    pub mass: Mass,
+    /// Polar moment of inertia (about x).
+    pub polar_inertia: Inertia,
+    /// Diametral moment of inertia about the node.
+    pub diametral_inertia: Inertia,
+    /// Undeformed position of the node (default the origin).
+    #[serde(default)]
+    pub position: Option<[Length; 3]>,
+    /// Spin speed.
+    pub speed: SpeedProfile,
+    /// DOFs held at zero, by name: `u_x`, `u_y`, `u_z`, `theta_y`, `theta_z`.
+    #[serde(default)]
+    pub fixed: Vec<String>,
+}
+
+#[typetag::serde(name = "rigid_shaft")]
+impl Component for RigidShaftComponent {
+    fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
+        let (m, ip, id) = (self.mass.value(), self.polar_inertia.value(), self.diametral_inertia.value());
+        if !(m > 0.0 && m.is_finite()) {
+            return Err(BuildError::at("mass", "must be positive"));
+        }
+        if !(id > 0.0 && id.is_finite() && ip >= 0.0 && ip.is_finite()) {
+            return Err(BuildError::at(
+                "diametral_inertia",
+                "inertias must be finite, the diametral one positive",
+            ));
+        }
+        let mass = DMatrix::from_diagonal(&crate::math::DVector::from_vec(vec![m, m, m, id, id]));
+        let zero = DMatrix::zeros(NODE_DOFS, NODE_DOFS);
+        let node = FlexNode { name: "n0".into(), position: vec3(&self.position) };
+        let mut body = FlexibleBody::new(&self.name, vec![node], mass, zero.clone(), zero.clone(), zero)
+            .map_err(|e| BuildError::at("", e))?;
+        for (k, name) in self.fixed.iter().enumerate() {
+            let Some(i) = crate::body::flexible::NODE_DOF_NAMES.iter().position(|n| n == name) else {
+                return Err(BuildError::at(
+                    &format!("fixed[{k}]"),
+                    format!(
+                        "unknown DOF `{name}`: use {}",
+                        crate::body::flexible::NODE_DOF_NAMES.map(|n| format!("`{n}`")).join(", ")
+                    ),
+                ));
+            };
+            body.fix(i);
+        }
+        let speed = b.add_speed(self.speed);
+        body.speed = Some(speed);
+        let flex = b.add_flexible(body)?;
+        if ip > 0.0 {
+            // The polar inertia spins as an attached body of no mass (joints by elimination).
+            let host = crate::model::BodyRef::Node { flex, node: 0 };
+            b.add_attached(&format!("{}_spin", self.name), host, 0.0, ip, 0.0, Some(speed))?;
+        }
         Ok(())
     }
 }

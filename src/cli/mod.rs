@@ -1,7 +1,8 @@
 //! Command-line interface: `raceway run`, and the rotordynamic analyses `modal`, `campbell`,
-//! `unbalance`, `static`, plus `info`.
+//! `unbalance`, `static`, plus `info` and `plot` (recorded channels of a run).
 
 pub mod analyses;
+pub mod plot;
 pub mod quasistatic;
 
 use anyhow::{Context as _, Result, bail};
@@ -165,6 +166,36 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
+    /// Draw recorded channels of a run directory as a PNG: time traces or XY orbits.
+    ///
+    /// DIR is the output directory of `raceway run` (channels.npy and index.json). A channel is
+    /// named as in index.json, or by a prefix that matches exactly one column. Lengths and
+    /// angles are shown in µm/mm (µrad/mrad) when small. Examples:
+    ///
+    ///   raceway plot out/quickstart --y disk.position.y --y disk.position.z --from 0.5
+    ///
+    ///   raceway plot out/run --orbit left.land.cage_centre.y,left.land.cage_centre.z -o cage.png
+    #[command(group(clap::ArgGroup::new("what").required(true).args(["y", "orbit"])))]
+    Plot {
+        /// Run directory (written by `raceway run SCENE --out DIR`).
+        dir: PathBuf,
+        /// Time trace of this channel, one panel each (x axis: time in ms). Repeatable.
+        #[arg(long = "y", value_name = "CHANNEL")]
+        y: Vec<String>,
+        /// Orbit of two channels drawn against each other, equal axis scaling, start and end
+        /// marked. Repeatable.
+        #[arg(long, value_name = "XCHANNEL,YCHANNEL")]
+        orbit: Vec<String>,
+        /// Output PNG [default: DIR/plot.png for --y, DIR/orbit.png for --orbit].
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+        /// Start of the time window: seconds (0.02) or with a unit ("20 ms").
+        #[arg(long, value_name = "T")]
+        from: Option<String>,
+        /// End of the time window.
+        #[arg(long, value_name = "T")]
+        to: Option<String>,
+    },
     /// List a scene's bodies, nodes (with positions), elements and channels.
     Info {
         /// Scene file (TOML).
@@ -267,6 +298,15 @@ pub fn main() -> ExitCode {
                 .map(|_| ExitCode::SUCCESS)
         }
         Command::Info { scene, set } => analyses::info(&scene, &set).map(|_| ExitCode::SUCCESS),
+        Command::Plot { dir, y, orbit, out, from, to } => plot::plot(&plot::PlotArgs {
+            dir: &dir,
+            y: &y,
+            orbit: &orbit,
+            out: out.as_deref(),
+            from: from.as_deref(),
+            to: to.as_deref(),
+        })
+        .map(|_| ExitCode::SUCCESS),
     };
     match r {
         Ok(code) => code,

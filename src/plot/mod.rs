@@ -3,6 +3,8 @@
 //!
 //! A [`Chart`] is built with a builder and saved with [`Chart::save_png`] or
 //! [`Chart::save_svg`]; [`save_grid_png`] puts several charts in one image as panels.
+//! [`run_data::RunData`] reads a run directory back, and [`channels`] draws its channels as time
+//! traces and orbits (`raceway plot`).
 //!
 //! ```no_run
 //! use raceway::plot::Chart;
@@ -23,9 +25,11 @@
 //! generic `sans-serif` family and leave the font to the viewer.
 
 mod axis;
+pub mod channels;
 mod font;
 mod render;
 pub mod results;
+pub mod run_data;
 
 pub use results::SavePng;
 
@@ -115,6 +119,9 @@ pub struct Chart {
     pub x_range: Option<(f64, f64)>,
     /// Fixed y range; `None` fits the data (those inside `x_range` when it is set).
     pub y_range: Option<(f64, f64)>,
+    /// Equal scaling: one unit spans as many pixels along x as along y (orbits), the ranges
+    /// (automatic or fixed) widened about their centres to fill the plot. Ignored on a log axis.
+    pub equal_aspect: bool,
 }
 
 impl Chart {
@@ -177,6 +184,12 @@ impl Chart {
     /// replaced by the automatic one.
     pub fn y_range(mut self, lo: f64, hi: f64) -> Self {
         self.y_range = Some((lo, hi));
+        self
+    }
+
+    /// Sets equal scaling of the two axes (see [`equal_aspect`](Self::equal_aspect)).
+    pub fn equal_aspect(mut self, equal: bool) -> Self {
+        self.equal_aspect = equal;
         self
     }
 

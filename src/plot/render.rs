@@ -323,70 +323,47 @@ pub(crate) fn render<DB: DrawingBackend>(
     )
     .map_err(|e| anyhow!("y {e}"))?;
 
-    // Vertical layout first: the y ticks depend on the plot height only.
-    let em_tick = p.em(z.tick);
-    let title_size = p.fit(&chart.title, z.title, w - 2.0 * z.pad);
-    let title_h = if chart.title.is_empty() { 0.0 } else { p.em(title_size) + z.gap };
-    let mut top = z.pad.max(em_tick * 0.6) + title_h;
-    let xlabel_h = if chart.x_label.is_empty() { 0.0 } else { p.em(z.label) + z.gap };
-    let mut bottom = z.pad + xlabel_h + em_tick + z.gap + z.tick_len;
-    let plot_h = h - top - bottom;
-    if plot_h < 4.0 * em_tick {
-        bail!("image {}×{} is too small for the chart", w / z.ss, h / z.ss);
-    }
-    let y_min_spacing = 1.7 * em_tick;
-    let y_fits =
-        |t: &[Tick]| t.windows(2).all(|t| (t[1].pos - t[0].pos) / (yr.1 - yr.0) * plot_h >= y_min_spacing);
-    let y_count = (plot_h / (2.6 * em_tick)).floor() as usize + 1;
-    let yticks = if chart.log_y {
-        axis::log_ticks(yr.0, yr.1, y_count, &y_fits)
-    } else {
-        axis::linear_ticks(yr.0, yr.1, y_count, &y_fits)
-    };
-    if yticks.multiplier.is_some() {
-        top += em_tick + z.gap;
-    }
-    let ytick_w = yticks.major.iter().map(|t| p.width(&t.label, z.tick)).fold(0.0f64, f64::max);
-    let ylabel_size = p.fit(&chart.y_label, z.label, h - top - bottom);
-    let ylabel_w = if chart.y_label.is_empty() { 0.0 } else { p.em(ylabel_size) + z.gap };
-    let left = z.pad + ylabel_w + ytick_w + z.gap + z.tick_len;
-
-    // Series, clipped to the ranges.
-    let prepared = prepare(chart, xr, yr);
-    let legend = legend_size(&p, &z, &prepared)?;
-
-    // Horizontal layout: x ticks, then whether the legend fits inside the plot.
-    let mut right = z.pad;
-    let mut frame = Frame { x0: left, y0: top, x1: w - right, y1: h - bottom, xr, yr };
-    let mut xticks = x_ticks(&p, &z, &frame)?;
-    right = right.max(z.pad + x_overflow(&p, &z, &frame, &xticks)?);
-    frame.x1 = w - right;
-    if xticks.multiplier.is_some() && chart.x_label.is_empty() {
-        // The common factor of the x labels needs the row of the (absent) axis label.
-        bottom += em_tick + z.gap;
-        frame.y1 = h - bottom;
-    }
-    let mut legend_at = None;
-    if let Some((lw, lh)) = legend {
-        let (best, score) = legend_corner(&p, &z, &frame, &prepared, chart, (lw, lh))?;
-        let outside_plot_w = w - left - (lw + 2.0 * z.pad + z.gap);
-        if score == 0 || outside_plot_w < 0.5 * w || lh > h - top - bottom {
-            legend_at = Some(best);
-        } else {
-            right = w - outside_plot_w;
-            frame.x1 = w - right;
-            xticks = x_ticks(&p, &z, &frame)?;
-            legend_at = Some((frame.x1 + z.pad + z.gap, frame.y0));
+    // Lay out; an equal-aspect chart widens one range until a unit takes as many pixels on
+    // both axes. The ranges change the tick labels and so the margins; a few rounds settle it.
+    let equal = chart.equal_aspect && !chart.log_y;
+    let mut l = layout(&p, &z, chart, (w, h), xr, yr)?;
+    if equal {
+        for _ in 0..4 {
+            let (ex, ey) = equal_ranges(xr, yr, &l.frame);
+            let next = layout(&p, &z, chart, (w, h), ex, ey)?;
+            let settled = ((next.frame.x1 - next.frame.x0) - (l.frame.x1 - l.frame.x0)).abs() < 0.5
+                && ((next.frame.y1 - next.frame.y0) - (l.frame.y1 - l.frame.y0)).abs() < 0.5;
+            l = next;
+            if settled {
+                break;
+            }
         }
     }
-    if frame.x1 - frame.x0 < 4.0 * em_tick || frame.y1 - frame.y0 < 4.0 * em_tick {
-        bail!("image {}×{} is too small for the chart", w / z.ss, h / z.ss);
-    }
+    let Layout {
+        mut frame,
+        mut xticks,
+        mut yticks,
+        mut prepared,
+        legend,
+        legend_at,
+        title_size,
+        ylabel_size,
+    } = l;
+    let em_tick = p.em(z.tick);
     // Frame edges on whole image pixels, so that the frame and grid stay sharp.
     frame.x0 = z.snap(frame.x0);
     frame.y0 = z.snap(frame.y0);
     frame.x1 = z.snap(frame.x1);
     frame.y1 = z.snap(frame.y1);
+    if equal {
+        // Exact equal scaling for the final frame (the ticks of the last round still hold: the
+        // ranges move by a fraction of a pixel).
+        (frame.xr, frame.yr) = equal_ranges(xr, yr, &frame);
+        prepared = prepare(chart, frame.xr, frame.yr);
+        let half_px = |r: (f64, f64), px: f64| 0.5 * (r.1 - r.0) / px;
+        keep_ticks_inside(&mut xticks, frame.xr, half_px(frame.xr, frame.x1 - frame.x0));
+        keep_ticks_inside(&mut yticks, frame.yr, half_px(frame.yr, frame.y1 - frame.y0));
+    }
     let frame = frame;
 
     draw_grid(&p, &z, &frame, &xticks, &yticks)?;
@@ -423,6 +400,108 @@ pub(crate) fn render<DB: DrawingBackend>(
         draw_legend(&p, &z, &prepared, pos, size)?;
     }
     Ok(())
+}
+
+/// Where everything goes in a panel of `w` × `h` device pixels for the given axis ranges.
+struct Layout {
+    frame: Frame,
+    xticks: Ticks,
+    yticks: Ticks,
+    prepared: Vec<Prepared>,
+    /// Size of the legend box, and its top-left corner.
+    legend: Option<(f64, f64)>,
+    legend_at: Option<(f64, f64)>,
+    title_size: f64,
+    ylabel_size: f64,
+}
+
+fn layout<DB: DrawingBackend>(
+    p: &Painter<DB>,
+    z: &Sizes,
+    chart: &Chart,
+    (w, h): (f64, f64),
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Result<Layout> {
+    // Vertical layout first: the y ticks depend on the plot height only.
+    let em_tick = p.em(z.tick);
+    let title_size = p.fit(&chart.title, z.title, w - 2.0 * z.pad);
+    let title_h = if chart.title.is_empty() { 0.0 } else { p.em(title_size) + z.gap };
+    let mut top = z.pad.max(em_tick * 0.6) + title_h;
+    let xlabel_h = if chart.x_label.is_empty() { 0.0 } else { p.em(z.label) + z.gap };
+    let mut bottom = z.pad + xlabel_h + em_tick + z.gap + z.tick_len;
+    let plot_h = h - top - bottom;
+    if plot_h < 4.0 * em_tick {
+        bail!("image {}×{} is too small for the chart", w / z.ss, h / z.ss);
+    }
+    let y_min_spacing = 1.7 * em_tick;
+    let y_fits =
+        |t: &[Tick]| t.windows(2).all(|t| (t[1].pos - t[0].pos) / (yr.1 - yr.0) * plot_h >= y_min_spacing);
+    let y_count = (plot_h / (2.6 * em_tick)).floor() as usize + 1;
+    let yticks = if chart.log_y {
+        axis::log_ticks(yr.0, yr.1, y_count, &y_fits)
+    } else {
+        axis::linear_ticks(yr.0, yr.1, y_count, &y_fits)
+    };
+    if yticks.multiplier.is_some() {
+        top += em_tick + z.gap;
+    }
+    let ytick_w = yticks.major.iter().map(|t| p.width(&t.label, z.tick)).fold(0.0f64, f64::max);
+    let ylabel_size = p.fit(&chart.y_label, z.label, h - top - bottom);
+    let ylabel_w = if chart.y_label.is_empty() { 0.0 } else { p.em(ylabel_size) + z.gap };
+    let left = z.pad + ylabel_w + ytick_w + z.gap + z.tick_len;
+
+    // Series, clipped to the ranges.
+    let prepared = prepare(chart, xr, yr);
+    let legend = legend_size(p, z, &prepared)?;
+
+    // Horizontal layout: x ticks, then whether the legend fits inside the plot.
+    let mut right = z.pad;
+    let mut frame = Frame { x0: left, y0: top, x1: w - right, y1: h - bottom, xr, yr };
+    let mut xticks = x_ticks(p, z, &frame)?;
+    right = right.max(z.pad + x_overflow(p, z, &frame, &xticks)?);
+    frame.x1 = w - right;
+    if xticks.multiplier.is_some() && chart.x_label.is_empty() {
+        // The common factor of the x labels needs the row of the (absent) axis label.
+        bottom += em_tick + z.gap;
+        frame.y1 = h - bottom;
+    }
+    let mut legend_at = None;
+    if let Some((lw, lh)) = legend {
+        let (best, score) = legend_corner(p, z, &frame, &prepared, chart, (lw, lh))?;
+        let outside_plot_w = w - left - (lw + 2.0 * z.pad + z.gap);
+        if score == 0 || outside_plot_w < 0.5 * w || lh > h - top - bottom {
+            legend_at = Some(best);
+        } else {
+            right = w - outside_plot_w;
+            frame.x1 = w - right;
+            xticks = x_ticks(p, z, &frame)?;
+            legend_at = Some((frame.x1 + z.pad + z.gap, frame.y0));
+        }
+    }
+    if frame.x1 - frame.x0 < 4.0 * em_tick || frame.y1 - frame.y0 < 4.0 * em_tick {
+        bail!("image {}×{} is too small for the chart", w / z.ss, h / z.ss);
+    }
+    Ok(Layout { frame, xticks, yticks, prepared, legend, legend_at, title_size, ylabel_size })
+}
+
+/// The ranges `xr` and `yr` (axis coordinates) widened about their centres so that one unit
+/// spans as many pixels along x as along y in `frame`.
+fn equal_ranges(xr: (f64, f64), yr: (f64, f64), frame: &Frame) -> ((f64, f64), (f64, f64)) {
+    let (fw, fh) = (frame.x1 - frame.x0, frame.y1 - frame.y0);
+    let per_px = ((xr.1 - xr.0) / fw).max((yr.1 - yr.0) / fh);
+    let about = |r: (f64, f64), px: f64| {
+        let (c, half) = ((r.0 + r.1) / 2.0, per_px * px / 2.0);
+        (c - half, c + half)
+    };
+    (about(xr, fw), about(yr, fh))
+}
+
+/// Drops the ticks more than `tol` outside `r`.
+fn keep_ticks_inside(t: &mut Ticks, r: (f64, f64), tol: f64) {
+    let inside = |v: f64| v >= r.0 - tol && v <= r.1 + tol;
+    t.major.retain(|t| inside(t.pos));
+    t.minor.retain(|v| inside(*v));
 }
 
 /// Ticks of the x axis for the frame's width.

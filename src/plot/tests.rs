@@ -304,3 +304,39 @@ fn example_charts() -> (Chart, Chart, Vec<Chart>) {
         .collect();
     (campbell, response, modes)
 }
+
+/// Bounding box (x0, y0, x1, y1) of the pixels of exactly colour `c` in a `w`-wide RGB image.
+fn color_bbox(rgb: &[u8], w: usize, c: [u8; 3]) -> Option<(usize, usize, usize, usize)> {
+    let mut b: Option<(usize, usize, usize, usize)> = None;
+    for (i, p) in rgb.chunks_exact(3).enumerate() {
+        if p == c {
+            let (x, y) = (i % w, i / w);
+            b = Some(b.map_or((x, y, x, y), |b| (b.0.min(x), b.1.min(y), b.2.max(x), b.3.max(y))));
+        }
+    }
+    b
+}
+
+#[test]
+fn equal_aspect_draws_a_circle_round_in_any_panel() {
+    let th = linspace(0.0, 2.0 * std::f64::consts::PI, 400);
+    // An ellipse 2 wide and 1 high, offset from the origin.
+    let x: Vec<f64> = th.iter().map(|t| 5.0 + 2.0 * t.cos()).collect();
+    let y: Vec<f64> = th.iter().map(|t| -3.0 + t.sin()).collect();
+    for (w, h) in [(900usize, 400usize), (400, 900), (600, 600)] {
+        let chart = Chart::new("orbit", "y [µm]", "z [µm]").line("", x.clone(), y.clone()).equal_aspect(true);
+        let rgb = chart.render_rgb(w as u32, h as u32).unwrap();
+        let (x0, y0, x1, y1) = color_bbox(&rgb, w, [31, 119, 180]).expect("the orbit is drawn");
+        let ratio = (x1 - x0) as f64 / (y1 - y0) as f64;
+        assert!((ratio - 2.0).abs() < 0.06, "{w}×{h}: width/height of the ellipse {ratio}");
+    }
+    // Without it the ellipse fills the wide panel.
+    let rgb = Chart::new("orbit", "y", "z").line("", x.clone(), y.clone()).render_rgb(900, 400).unwrap();
+    let (x0, y0, x1, y1) = color_bbox(&rgb, 900, [31, 119, 180]).unwrap();
+    assert!((x1 - x0) as f64 / ((y1 - y0) as f64) > 2.5);
+    // Degenerate data still draw.
+    for c in degenerate_cases() {
+        let c = c.log_y(false).equal_aspect(true);
+        c.render_rgb(480, 360).unwrap_or_else(|e| panic!("{:?}: {e:#}", c.title));
+    }
+}

@@ -7,11 +7,15 @@
 pub mod campbell;
 pub mod linear;
 pub mod modal;
+pub mod spectrum;
 pub mod statics;
 pub mod unbalance;
 
 pub use campbell::{CampbellResult, Critical, campbell};
 pub use linear::{AnalysisError, Linearization, linearize, static_equilibrium};
 pub use modal::{ModalResult, Mode, Whirl, modal};
+pub use spectrum::{
+    Peak, Spectrum, SpectrumError, Window, amplitude_spectrum, dominant_frequency, peaks, rms,
+};
 pub use statics::{StaticResult, static_deflection};
 pub use unbalance::{UnbalanceResponse, unbalance_response};

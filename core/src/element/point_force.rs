@@ -43,6 +43,19 @@ impl ForceElement for PointForce {
         let m = Vec3::new(self.moment[0].value(), self.moment[1].value(), self.moment[2].value());
         loads.add(self.target.expect("bound"), f, m);
     }
+    /// A constant force is conservative: V = −F·r − M·θ, with r the reference point's position
+    /// and θ the node's tilts (a moment on a rigid body has no such potential and counts 0).
+    fn potential_energy(&self, ctx: &Context) -> f64 {
+        let Some(target) = self.target else { return 0.0 };
+        let f = Vec3::new(self.force[0].value(), self.force[1].value(), self.force[2].value());
+        let mut v = -f.dot(&ctx.kinematics(target).position);
+        if let BodyRef::Node { flex, node } = target {
+            let q = ctx.flex_q(flex);
+            let b = node * crate::body::NODE_DOFS;
+            v -= self.moment[1].value() * q[b + 3] + self.moment[2].value() * q[b + 4];
+        }
+        v
+    }
     fn signals(&self) -> Vec<SignalSpec> {
         vec![
             SignalSpec::new("force.x", "N"),

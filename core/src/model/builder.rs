@@ -136,6 +136,19 @@ impl ModelBuilder {
         Ok(self.structure.flex.len() - 1)
     }
 
+    /// Set the initial displacement `u` = (u_x, u_y, u_z, θ_y, θ_z) of a flexible-body node
+    /// (e.g. a bearing component placing its inner ring at the quasi-static solution). Fixed
+    /// DOFs keep 0.
+    pub fn set_node_displacement(&mut self, flex: usize, node: usize, u: &[f64; 5]) {
+        let f = &mut self.structure.flex[flex];
+        for (k, &v) in u.iter().enumerate() {
+            let i = node * crate::body::NODE_DOFS + k;
+            if !f.fixed[i] {
+                f.q0[i] = v;
+            }
+        }
+    }
+
     /// Register a speed profile.
     pub fn add_speed(&mut self, p: SpeedProfile) -> SpeedRef {
         self.structure.speeds.push(p);

@@ -107,6 +107,18 @@ impl Structure {
         v
     }
 
+    /// Up to `max` node names `body.node` of the flexible bodies defined so far, quoted, for
+    /// "no node named …" messages; None when there is no flexible body yet.
+    pub fn node_names_hint(&self, max: usize) -> Option<String> {
+        let nodes: Vec<String> = self
+            .flex
+            .iter()
+            .flat_map(|f| f.nodes.iter().map(move |n| format!("`{}.{}`", f.name, n.name)))
+            .take(max)
+            .collect();
+        (!nodes.is_empty()).then(|| nodes.join(", "))
+    }
+
     /// Human-readable name of a body reference.
     pub fn body_name(&self, r: BodyRef) -> String {
         match r {

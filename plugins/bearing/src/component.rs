@@ -15,13 +15,19 @@
 //! (axial u_x, radial u_y, radial u_z, tilt θ_y, tilt θ_z); `thrust_direction` "+x" means the
 //! bearing takes thrust that pushes the shaft towards +x (see [`crate::spring`]).
 
+use crate::dynamics::land::CageLandContact;
+use crate::dynamics::pocket::BallPocketContact;
+use crate::dynamics::race::{BallRaceContact, Race};
+use crate::dynamics::{BearingBodies, BearingData, DynamicsSpec};
 use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, LubricantSpec};
 use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating, RacewayControl, RingDof};
 use crate::spring::SpringModel;
+use raceway_core::body::RigidBody;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::joint::SpeedProfile;
 use raceway_core::math::Vec3;
+use raceway_core::math::{Mat3, Quat};
 use raceway_core::model::{BodyRef, BuildError, Component, Context, Loads, ModelBuilder, Resolver};
 use raceway_core::scene::{LoadedScene, SceneError};
 use raceway_core::units::{Angle, AngularVelocity, Damping, Force, Length, Torque};
@@ -186,9 +192,13 @@ pub struct BallBearingComponent {
     /// Spring-element options.
     #[serde(default)]
     pub spring: SpringOptions,
-    /// Jones–Harris operating point.
+    /// Jones–Harris operating point (for a dynamic bearing: the initial state).
     #[serde(default)]
     pub quasistatic: QuasiStaticSpec,
+    /// Present: the bearing is dynamic — every ball and the cage are bodies (paper Eqs. 1–32,
+    /// [`crate::dynamics`]) instead of the 5-DOF spring.
+    #[serde(default)]
+    pub dynamics: Option<DynamicsSpec>,
 }
 
 fn build_error(e: GeometryError) -> BuildError {
@@ -272,11 +282,154 @@ impl BallBearingComponent {
     }
 }
 
+impl BallBearingComponent {
+    /// The bearing data every dynamic element carries.
+    fn bearing_data(&self, dy: &DynamicsSpec) -> BearingData {
+        BearingData {
+            thrust_direction: self.thrust_direction,
+            geometry: self.geometry.clone(),
+            cage: self.cage.clone(),
+            ball_material: self.ball_material.clone(),
+            race_material: self.race_material.clone(),
+            lubricant: self.lubricant,
+            hertz: self.hertz,
+            dynamics: dy.clone(),
+        }
+    }
+
+    /// Expand into the dynamic bearing: inner ring on the node, balls and cage as bodies started
+    /// from the Jones–Harris solution, and the contact elements.
+    fn build_dynamic(
+        &self,
+        b: &mut ModelBuilder,
+        node_name: &str,
+        dy: &DynamicsSpec,
+    ) -> Result<(), BuildError> {
+        let g = self.geometry().map_err(build_error)?;
+        if g.cage.is_none() {
+            return Err(BuildError::at(
+                "cage",
+                "a dynamic bearing needs a `cage` table (inner_diameter, outer_diameter, width, guide_clearance, pocket_clearance)",
+            ));
+        }
+        let host = b.structure().find(node_name).ok_or_else(|| {
+            let hint = match b.structure().node_names_hint(12) {
+                None => "no shaft is defined before this bearing: list the shaft first".to_string(),
+                Some(nodes) => format!("nodes defined so far are {nodes}"),
+            };
+            BuildError::at("node", format!("no node named `{node_name}`: {hint}"))
+        })?;
+        let BodyRef::Node { flex, node } = host else {
+            return Err(BuildError::at(
+                "node",
+                "a ball bearing sits on a flexible-body node, written `body.node`",
+            ));
+        };
+        let Some(speed) = b.structure().speed_of(host) else {
+            return Err(BuildError::at(
+                "node",
+                format!("the inner ring spins with its node: give the body of `{node_name}` a `speed`"),
+            ));
+        };
+        let w0 = b.structure().speeds[speed].at(0.0).speed;
+        let op_speed = self.quasistatic.speed.map_or(w0, |s| s.value());
+        let op = self.operating(op_speed).map_err(build_error)?;
+        let jh = self.jones_harris().map_err(build_error)?;
+        let sol = jh.solve(&op).map_err(|e| {
+            BuildError::at(
+                "quasistatic",
+                format!("the initial state (Jones–Harris at the `quasistatic` operating point) failed: {e}"),
+            )
+        })?;
+        let ring_name = format!("{}_inner_ring", self.name);
+        let (m, ip, id) = dy.inner_ring.map_or((0.0, 0.0, 0.0), |r| {
+            (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value())
+        });
+        b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
+            e.path = if e.path.is_empty() {
+                "dynamics.inner_ring".into()
+            } else {
+                format!("dynamics.inner_ring.{}", e.path)
+            };
+            e
+        })?;
+        if dy.initial.place_ring {
+            b.set_node_displacement(flex, node, &sol.ring_displacement);
+        }
+        let outer_ring = dy.outer_ring.clone().unwrap_or_else(|| "ground".into());
+        let centre = match b.structure().find(&outer_ring) {
+            Some(BodyRef::Ground) => b.structure().flex[flex].nodes[node].position,
+            Some(BodyRef::Rigid(i)) => b.structure().rigid[i].position,
+            _ => {
+                return Err(BuildError::at(
+                    "dynamics.outer_ring",
+                    format!("`{outer_ring}` is not `ground` or a rigid body defined before this bearing"),
+                ));
+            }
+        };
+        // Balls at the Jones–Harris positions: outer groove centre (−s l_o sin α0, d_m/2 − l_o cos α0)
+        // in the ball's load plane, plus (s X1, X2).
+        let s = self.thrust_direction.sense();
+        let lo = (g.outer_conformity - 0.5) * g.ball_diameter - g.race_clearance.1;
+        let (sa, ca) = g.free_contact_angle.sin_cos();
+        let mut ball_names = Vec::with_capacity(g.ball_count);
+        let mut mean_axial = 0.0;
+        for (j, ball) in sol.balls.iter().enumerate() {
+            let axial = -s * lo * sa + s * ball.x1;
+            let radial = 0.5 * g.pitch_diameter - lo * ca + ball.x2;
+            mean_axial += axial / g.ball_count as f64;
+            let (sp, cp) = ball.azimuth.sin_cos();
+            let name = format!("{}_ball{j}", self.name);
+            let inertia = Mat3::identity() * g.ball_inertia;
+            let mut body = RigidBody::new(&name, g.ball_mass, inertia)
+                .map_err(|e| BuildError::at("ball_material", e))?;
+            body.position = centre + Vec3::new(axial, radial * cp, radial * sp);
+            body.velocity = Vec3::new(0.0, -sp, cp) * (ball.orbital_speed * radial);
+            body.angular_velocity = Vec3::new(ball.orbital_speed, 0.0, 0.0) + Vec3::from(ball.spin_vector);
+            body.spinning = true;
+            b.add_rigid(body)?;
+            ball_names.push(name);
+        }
+        let (mc, ipc, idc) = crate::dynamics::cage_inertia(&g).expect("cage checked above");
+        let cage_name = format!("{}_cage", self.name);
+        let mut cage = RigidBody::new(&cage_name, mc, Mat3::from_diagonal(&Vec3::new(ipc, idc, idc)))
+            .map_err(|e| BuildError::at("cage", e))?;
+        cage.position = centre + Vec3::new(mean_axial, 0.0, 0.0);
+        // pocket j sits at azimuth 2πj/Z of the cage; turn the cage onto ball 0
+        let phase = sol.balls.first().map_or(0.0, |b| b.azimuth);
+        cage.orientation = Quat::from_axis_angle(&Vec3::x_axis(), phase);
+        cage.angular_velocity = Vec3::new(sol.cage_speed, 0.0, 0.0);
+        cage.spinning = true;
+        b.add_rigid(cage)?;
+        let bodies = BearingBodies { balls: ball_names, cage: cage_name, inner_ring: ring_name, outer_ring };
+        let data = self.bearing_data(dy);
+        let n = &self.name;
+        b.add_element(Box::new(BallRaceContact::new(
+            format!("{n}.inner_race"),
+            Race::Inner,
+            bodies.clone(),
+            data.clone(),
+        )));
+        b.add_element(Box::new(BallRaceContact::new(
+            format!("{n}.outer_race"),
+            Race::Outer,
+            bodies.clone(),
+            data.clone(),
+        )));
+        b.add_element(Box::new(BallPocketContact::new(format!("{n}.pockets"), bodies.clone(), data.clone())));
+        b.add_element(Box::new(CageLandContact::new(format!("{n}.land"), bodies, data)));
+        Ok(())
+    }
+}
+
 #[typetag::serde(name = "angular_contact_ball_bearing")]
 impl Component for BallBearingComponent {
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         self.geometry().map_err(build_error)?;
         self.operating(0.0).map_err(build_error)?;
+        if let (Some(dy), Some(node)) = (&self.dynamics, &self.node) {
+            return self.build_dynamic(b, node, dy);
+        }
         if let Some(e) = self.element() {
             b.add_element(Box::new(e));
         }

@@ -136,8 +136,21 @@ pub struct CharacteristicFrequencies {
     pub ball_spin: f64,
 }
 
-/// Number of nodes of the Hertz-constant tables in cos α (cubic interpolation).
-const TABLE_NODES: usize = 33;
+/// Nodes of the Hertz-constant tables in cos α ∈ [0, 1] (uniform).
+pub(crate) const TABLE_NODES: usize = 33;
+
+/// Value at `cos_alpha` of a quantity tabulated at [`TABLE_NODES`] uniform nodes of cos α in
+/// [0, 1]: 4-point Lagrange interpolation (cubic).
+pub(crate) fn cos_table_value(t: &[f64; TABLE_NODES], cos_alpha: f64) -> f64 {
+    let x = cos_alpha.clamp(0.0, 1.0) * (TABLE_NODES - 1) as f64;
+    let i = (x.floor() as usize).clamp(1, TABLE_NODES - 3);
+    let s = x - i as f64;
+    // nodes i−1, i, i+1, i+2 (s measured from node i)
+    let (p0, p1, p2, p3) = (t[i - 1], t[i], t[i + 1], t[i + 2]);
+    let sm = s + 1.0;
+    let (a, b, c) = (s, s - 1.0, s - 2.0);
+    -p0 * a * b * c / 6.0 + p1 * sm * b * c / 2.0 - p2 * sm * a * c / 2.0 + p3 * sm * a * b / 6.0
+}
 
 /// A checked angular-contact ball bearing with its derived geometry. SI units throughout.
 #[derive(Clone, Debug)]
@@ -442,15 +455,7 @@ impl BearingGeometry {
     /// Load–deflection constant K(α) of Q = K δ^1.5 for the inner or outer contact, from a cubic
     /// interpolation in cos α of exact values tabulated at construction (relative error < 1e-8).
     pub fn contact_stiffness(&self, inner: bool, cos_alpha: f64) -> f64 {
-        let t = if inner { &self.inner_table } else { &self.outer_table };
-        let x = cos_alpha.clamp(0.0, 1.0) * (TABLE_NODES - 1) as f64;
-        let i = (x.floor() as usize).clamp(1, TABLE_NODES - 3);
-        let s = x - i as f64;
-        // 4-point Lagrange on nodes i−1, i, i+1, i+2 (s measured from node i)
-        let (p0, p1, p2, p3) = (t[i - 1], t[i], t[i + 1], t[i + 2]);
-        let sm = s + 1.0;
-        let (a, b, c) = (s, s - 1.0, s - 2.0);
-        -p0 * a * b * c / 6.0 + p1 * sm * b * c / 2.0 - p2 * sm * a * c / 2.0 + p3 * sm * a * b / 6.0
+        cos_table_value(if inner { &self.inner_table } else { &self.outer_table }, cos_alpha)
     }
 
     /// Series load–deflection constant K_n of one ball between its races at contact angle α

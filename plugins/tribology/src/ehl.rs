@@ -198,6 +198,18 @@ impl InletHeating {
     }
 }
 
+/// No film (scene tag `"none"`): both thicknesses 0, so traction laws see boundary contact.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoFilm {}
+
+#[typetag::serde(name = "none")]
+impl FilmThickness for NoFilm {
+    fn thickness(&self, _input: &FilmInput) -> FilmThicknesses {
+        FilmThicknesses { central: 0.0, minimum: 0.0 }
+    }
+}
+
 /// Hamrock–Dowson film thickness (scene tag `"hamrock_dowson"`), with optional starvation and
 /// inlet-heating factors; both default to off.
 ///

@@ -145,6 +145,18 @@ impl PocketHydrodynamics for BreweHamrock {
     }
 }
 
+/// No pocket film (scene tag `"none"`): the ball meets the pocket only by contact.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoPocketFilm {}
+
+#[typetag::serde(name = "none")]
+impl PocketHydrodynamics for NoPocketFilm {
+    fn force(&self, _input: &PocketInput) -> PocketForce {
+        PocketForce::default()
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Cage land: short journal bearing
 // ---------------------------------------------------------------------------------------------
@@ -235,6 +247,18 @@ impl LandForce {
 pub trait LandHydrodynamics: Send + Sync + Debug {
     /// Film forces and drag torque on the journal.
     fn force(&self, input: &LandInput) -> LandForce;
+}
+
+/// No land film (scene tag `"none"`): the cage meets its guide land only by contact.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoLandFilm {}
+
+#[typetag::serde(name = "none")]
+impl LandHydrodynamics for NoLandFilm {
+    fn force(&self, _input: &LandInput) -> LandForce {
+        LandForce::default()
+    }
 }
 
 fn default_max_eccentricity() -> f64 {

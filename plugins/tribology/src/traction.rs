@@ -378,6 +378,23 @@ impl TractionLaw for Coulomb {
     }
 }
 
+/// No traction at all (scene tag `"none"`): μ⃗ = 0. For frictionless checks (energy
+/// conservation of the contact geometry) and for switching a contact's traction off.
+///
+/// ```toml
+/// traction = { type = "none" }
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Frictionless {}
+
+#[typetag::serde(name = "none")]
+impl TractionLaw for Frictionless {
+    fn coefficient(&self, _input: &TractionInput) -> [f64; 2] {
+        [0.0, 0.0]
+    }
+}
+
 fn default_eta0() -> Viscosity {
     Viscosity::si(0.033)
 }

@@ -1,0 +1,264 @@
+//! Ball–pocket interaction (paper Eqs. 13–19), looping over all balls: ball j sits in pocket j,
+//! a cylinder whose axis runs radially through the cage at azimuth 2πj/Z (pitch radius, mid
+//! width). In the pocket frame the ball centre's offset across the axis gives the clearance
+//! h = C_p/2 − √(r₁² + r₂²) (Eq. 14, C_p the diametral pocket clearance, notes §5.1) and the
+//! direction m of the nearest wall. Above the composite roughness σ the film law
+//! (`PocketHydrodynamics`, Brewe–Hamrock by default) gives the normal force from h, the
+//! entrainment speed and ḣ, less the force of the film on the opposite wall (clearance
+//! C_p/2 + ρ; our choice: the net film force then vanishes smoothly at the pocket centre instead
+//! of flipping with the nearest-wall direction); below σ the Hertz contact K_bd (σ − h)^1.5 with damping adds to the
+//! film force at σ, and friction μ_bc·F_contact opposes the sliding of the ball surface on the
+//! wall (Eqs. 17–18). The forces act at the ball's surface point towards the wall, on the ball and
+//! reversed on the cage (Eq. 19).
+
+use super::{BearingBodies, BearingData, BoundBodies, bind_cage_element, regularised};
+use crate::broad_phase::{BroadPhase, PocketCandidates};
+use raceway_core::element::{ForceElement, SignalSpec};
+use raceway_core::math::Vec3;
+use raceway_core::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use raceway_tribology::hertz::{HertzMethod, PointContact, effective_modulus};
+use raceway_tribology::hydro::{PocketInput, cylindrical_pocket_radii};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+#[derive(Clone, Debug)]
+struct Bound {
+    bodies: BoundBodies,
+    /// pocket centres and axes in the cage frame
+    centres: Vec<Vec3>,
+    tangents: Vec<Vec3>,
+    half_clearance: f64,
+    half_d: f64,
+    roughness: f64,
+    stiffness: f64,
+    effective_mass: f64,
+    rx: f64,
+    ry: f64,
+    viscosity: f64,
+    broad: PocketCandidates,
+}
+
+/// The ball–pocket element of a bearing (scene tag `ball_pocket_contact`).
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BallPocketContact {
+    /// Element name.
+    pub name: String,
+    /// The bodies.
+    pub bodies: BearingBodies,
+    /// The bearing.
+    pub bearing: BearingData,
+    /// Broad phase deciding which pockets need the narrow phase: "brute_force" (default) or
+    /// "bvh" (parry3d); both give the same forces.
+    #[serde(default)]
+    pub broad_phase: BroadPhase,
+    #[serde(skip)]
+    bound: Option<Bound>,
+    #[serde(skip)]
+    normal: Vec<f64>,
+    #[serde(skip)]
+    orbital: Vec<f64>,
+    #[serde(skip)]
+    cage_load: [f64; 4],
+    #[serde(skip)]
+    candidates: Vec<usize>,
+}
+
+impl BallPocketContact {
+    /// A new element (the component's constructor).
+    pub fn new(name: String, bodies: BearingBodies, bearing: BearingData) -> Self {
+        BallPocketContact {
+            name,
+            bodies,
+            bearing,
+            broad_phase: BroadPhase::default(),
+            bound: None,
+            normal: Vec::new(),
+            orbital: Vec::new(),
+            cage_load: [0.0; 4],
+            candidates: Vec::new(),
+        }
+    }
+}
+
+#[typetag::serde(name = "ball_pocket_contact")]
+impl ForceElement for BallPocketContact {
+    fn name(&self) -> Option<&str> {
+        Some(&self.name)
+    }
+
+    fn bind(&mut self, r: &mut Resolver) -> Result<(), BuildError> {
+        let ps = &self.bearing.dynamics.pocket;
+        let (g, cage, bodies) = bind_cage_element(
+            &self.bearing,
+            &self.bodies,
+            r,
+            "pocket",
+            [("friction", ps.friction), ("damping_ratio", ps.damping_ratio)],
+        )?;
+        let sigma = ps.roughness.value();
+        if !(sigma > 0.0 && sigma < 0.5 * cage.pocket_clearance) {
+            return Err(BuildError::at(
+                "dynamics.pocket.roughness",
+                "must be positive and below half the pocket clearance",
+            ));
+        }
+        let z = g.ball_count;
+        let rp = 0.5 * g.pitch_diameter;
+        let mut centres = Vec::with_capacity(z);
+        let mut tangents = Vec::with_capacity(z);
+        for j in 0..z {
+            let (s, c) = (2.0 * PI * j as f64 / z as f64).sin_cos();
+            centres.push(Vec3::new(0.0, rp * c, rp * s));
+            tangents.push(Vec3::new(0.0, -s, c));
+        }
+        let (rx, ry) = cylindrical_pocket_radii(g.ball_diameter, cage.pocket_clearance);
+        let bm = &g.ball_material;
+        let e = effective_modulus(
+            bm.youngs_modulus.value(),
+            bm.poisson_ratio,
+            cage.material.youngs_modulus.value(),
+            cage.material.poisson_ratio,
+        );
+        let stiffness = PointContact::new(rx, ry, e, HertzMethod::Exact)
+            .map_err(|e| BuildError::at("cage", format!("ball–pocket Hertz contact: {e}")))?
+            .stiffness;
+        let mc = super::cage_inertia(&g).map_or(f64::INFINITY, |(m, _, _)| m);
+        let half_clearance = 0.5 * cage.pocket_clearance;
+        let mut broad = PocketCandidates::new(self.broad_phase, &centres, g.ball_diameter, half_clearance);
+        if ps.hydrodynamics.typetag_name() == "none" {
+            broad.set_reach(sigma);
+        }
+        self.normal = vec![0.0; z];
+        self.orbital = vec![0.0; z];
+        self.candidates = Vec::with_capacity(z);
+        self.bound = Some(Bound {
+            bodies,
+            centres,
+            tangents,
+            half_clearance,
+            half_d: 0.5 * g.ball_diameter,
+            roughness: sigma,
+            stiffness,
+            effective_mass: g.ball_mass * mc / (g.ball_mass + mc),
+            rx,
+            ry,
+            viscosity: g.lubricant.viscosity.value(),
+            broad,
+        });
+        Ok(())
+    }
+
+    fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
+        let Some(b) = &mut self.bound else { return };
+        let ps = &self.bearing.dynamics.pocket;
+        let cage = *ctx.rigid(b.bodies.cage);
+        let rq = cage.orientation;
+        let axis = rq * Vec3::x();
+        let mut cage_force = Vec3::zeros();
+        let mut cage_torque = Vec3::zeros();
+        let v_reg = ps.friction_regularisation.value();
+        self.normal.fill(0.0);
+        for (j, &bi) in b.bodies.balls.iter().enumerate() {
+            let ball = ctx.rigid(bi);
+            let r = ball.position - cage.position;
+            let v = ball.velocity - cage.velocity;
+            let radial = r - axis * r.dot(&axis);
+            let r2 = radial.norm_squared();
+            self.orbital[j] = if r2 > 0.0 { radial.cross(&v).dot(&axis) / r2 } else { 0.0 };
+        }
+        // with a film law every ball is a candidate (the film acts at any clearance); with
+        // contact only, the broad phase keeps the balls within the roughness of their wall
+        self.candidates.clear();
+        b.broad.candidates(ctx, &b.bodies.balls, &rq, &cage.position, &mut self.candidates);
+        for &j in &self.candidates {
+            let bi = b.bodies.balls[j];
+            let ball = ctx.rigid(bi);
+            let c = ball.position;
+            let local = rq.inverse_transform_vector(&(c - cage.position)) - b.centres[j];
+            let (dx, dt) = (local.x, local.dot(&b.tangents[j]));
+            let rho = dx.hypot(dt);
+            if rho <= 0.0 {
+                continue;
+            }
+            let h = b.half_clearance - rho;
+            let m = rq * ((Vec3::x() * dx + b.tangents[j] * dt) / rho);
+            let r_contact = m * b.half_d;
+            let point = c + r_contact;
+            let v_rel = ball.velocity + ball.angular_velocity.cross(&r_contact) - cage.point_velocity(&point);
+            let v_t = v_rel - m * v_rel.dot(&m);
+            let h_rate = -(ball.velocity - cage.point_velocity(&c)).dot(&m);
+            // films on the near wall and on the opposite one (clearance C_p/2 + ρ): their
+            // difference vanishes smoothly at the pocket centre, where the nearest-wall
+            // direction is undefined
+            let film_at = |h: f64, rate: f64| {
+                ps.hydrodynamics
+                    .force(&PocketInput {
+                        rx: b.rx,
+                        ry: b.ry,
+                        viscosity: b.viscosity,
+                        film_thickness: h.max(b.roughness),
+                        entrainment_speed: 0.5 * v_t.norm(),
+                        film_rate: rate,
+                    })
+                    .total()
+            };
+            let film = film_at(h, h_rate) - film_at(b.half_clearance + rho, -h_rate);
+            let mut contact = 0.0;
+            if h < b.roughness {
+                let delta = b.roughness - h;
+                let root = delta.sqrt();
+                let damping = 2.0 * ps.damping_ratio * (1.5 * b.stiffness * root * b.effective_mass).sqrt();
+                contact = (b.stiffness * delta * root - damping * h_rate).max(0.0);
+            }
+            let normal = film + contact;
+            self.normal[j] = normal;
+            let force = -m * normal - regularised(&v_t, v_reg) * (ps.friction * contact);
+            loads.add(BodyRef::Rigid(bi), force, r_contact.cross(&force));
+            cage_force -= force;
+            cage_torque -= (point - cage.position).cross(&force);
+        }
+        loads.add(BodyRef::Rigid(b.bodies.cage), cage_force, cage_torque);
+        self.cage_load = [cage_force.x, cage_force.y, cage_force.z, cage_torque.dot(&axis)];
+    }
+
+    /// Hertz potential 0.4 K_bd (σ − h)^2.5 of the pockets in contact (the films store nothing).
+    fn potential_energy(&self, ctx: &Context) -> f64 {
+        let Some(b) = &self.bound else { return 0.0 };
+        let cage = ctx.rigid(b.bodies.cage);
+        let mut e = 0.0;
+        for (j, &bi) in b.bodies.balls.iter().enumerate() {
+            let local = cage.orientation.inverse_transform_vector(&(ctx.rigid(bi).position - cage.position))
+                - b.centres[j];
+            let h = b.half_clearance - local.x.hypot(local.dot(&b.tangents[j]));
+            if h < b.roughness {
+                let d = b.roughness - h;
+                e += 0.4 * b.stiffness * d * d * d.sqrt();
+            }
+        }
+        e
+    }
+
+    fn signals(&self) -> Vec<SignalSpec> {
+        let z = self.bearing.geometry.ball_count;
+        let mut v = Vec::with_capacity(2 * z + 4);
+        for j in 0..z {
+            v.push(SignalSpec::new(format!("ball{j}.pocket_force"), "N"));
+            v.push(SignalSpec::new(format!("ball{j}.orbital_speed"), "rad/s"));
+        }
+        for c in ["x", "y", "z"] {
+            v.push(SignalSpec::new(format!("cage_force.{c}"), "N"));
+        }
+        v.push(SignalSpec::new("cage_torque", "N m"));
+        v
+    }
+
+    fn write_signals(&self, out: &mut [f64]) {
+        let z = self.normal.len();
+        for j in 0..z {
+            out[2 * j] = self.normal[j];
+            out[2 * j + 1] = self.orbital[j];
+        }
+        out[2 * z..2 * z + 4].copy_from_slice(&self.cage_load);
+    }
+}
