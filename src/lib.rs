@@ -10,3 +10,5 @@ pub use raceway_tribology as tribology;
 
 pub mod cli;
 pub mod plot;
+pub mod report;
+pub mod sweep;

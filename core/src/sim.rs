@@ -2,7 +2,7 @@
 //! the recorder samples through dense output, and write `summary.json` whatever happens (a
 //! failed run keeps everything recorded up to the failure).
 
-use crate::model::Model;
+use crate::model::{BuildPurpose, Model};
 use crate::record::{Recorder, select_channels};
 use crate::scene::{LoadedScene, Method, SceneError, SimulationOptions};
 use crate::solver::{Dopri5, Dopri5Options, Integrator, Rk4, SolverError, Stats};
@@ -152,6 +152,28 @@ pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError
 
     let y0 = match sim.initial_state {
         crate::scene::InitialState::AsGiven => model.initial_state(),
+        crate::scene::InitialState::StaticEquilibrium if !model.structure.rigid.is_empty() => {
+            // Free bodies (a dynamic bearing's balls and cage): solve the equilibrium of the
+            // quasi-static equivalent, then rebuild with the flexible bodies there (components
+            // place their own bodies for it, e.g. balls for their ring's displacement).
+            let w0 = model.structure.speeds.first().map_or(0.0, |p| p.at(0.0).speed);
+            let mut quasi = scene.build_for(BuildPurpose::Analysis, &[])?;
+            let y = crate::analysis::static_equilibrium(&mut quasi, w0, false).map_err(|e| {
+                scene.error(
+                    "simulation.initial_state",
+                    format!("cannot start from the static equilibrium (of the quasi-static model): {e}"),
+                )
+            })?;
+            let s = &quasi.structure;
+            let hints: Vec<(String, Vec<f64>)> = s
+                .flex
+                .iter()
+                .zip(&s.layout.flex_offset)
+                .map(|(f, &o)| (f.name.clone(), y[o..o + f.dofs()].to_vec()))
+                .collect();
+            model = scene.build_for(BuildPurpose::Simulation, &hints)?;
+            model.initial_state()
+        }
         crate::scene::InitialState::StaticEquilibrium => {
             // the analysis sets every speed profile constant: keep the scene's and restore them
             let speeds = model.structure.speeds.clone();

@@ -55,7 +55,7 @@ pub fn parse_speed_range(s: &str) -> Result<Vec<f64>> {
 
 fn model_of(scene: &Path, set: &[String]) -> Result<Model> {
     let loaded = load_scene(scene, set)?;
-    loaded.build().map_err(|e| anyhow::anyhow!("{e}"))
+    loaded.build_for_analysis().map_err(|e| anyhow::anyhow!("{e}"))
 }
 
 fn out_dir(dir: &Path) -> Result<()> {

@@ -4,6 +4,8 @@
 pub mod analyses;
 pub mod plot;
 pub mod quasistatic;
+pub mod report;
+pub mod sweep;
 
 use anyhow::{Context as _, Result, bail};
 use clap::{Parser, Subcommand};
@@ -58,6 +60,9 @@ enum Command {
         /// No progress bar.
         #[arg(long, short)]
         quiet: bool,
+        /// Do not write DIR/report.html (see `raceway report`) after the run.
+        #[arg(long)]
+        no_report: bool,
     },
     /// Modal analysis at one speed: damped natural frequencies, damping ratios, whirl, shapes.
     ///
@@ -196,6 +201,26 @@ enum Command {
         #[arg(long, value_name = "T")]
         to: Option<String>,
     },
+    /// Run a scene over a speed grid (and --vary values), the cases in parallel, and measure.
+    ///
+    /// Each case runs into DIR/cases/<index>_<label>/ (channels.npy, index.json, summary.json,
+    /// spectrum.csv); then DIR/sweep.csv (per case: speed, varied values, and per channel the
+    /// mean, half peak-to-peak amplitude, RMS and 3 dominant frequencies), DIR/sweep.json (grid
+    /// and settings), DIR/waterfall.npy (+ _frequencies, _speeds) and DIR/waterfall.png. Exit
+    /// code 2 if a case fails. Examples:
+    ///
+    ///   raceway sweep scenes/quickstart-jeffcott.toml --speeds 2000:10000:100rpm --duration "0.5 s" --settle "0.2 s" --out out/sweep
+    ///
+    ///   raceway sweep SCENE --speeds 5400rpm --vary left.quasistatic.load.axial=250N,590N --out DIR
+    ///
+    /// On a cluster: --shard K/N per task, then `raceway merge` (docs/cluster.md).
+    Sweep(sweep::SweepArgs),
+    /// Join the shard directories of one sweep (`raceway sweep --shard K/N`) into the files a
+    /// sweep run at once writes.
+    Merge(sweep::MergeArgs),
+    /// Write DIR/report.html: the plots of a run directory (orbit, time traces, spectra with the
+    /// expected lines marked, ball angles and slip, cage orbit and speed). `run` writes it itself.
+    Report(report::ReportArgs),
     /// List a scene's bodies, nodes (with positions), elements and channels.
     Info {
         /// Scene file (TOML).
@@ -222,6 +247,7 @@ fn run(
     duration: Option<String>,
     set: Vec<String>,
     quiet: bool,
+    no_report: bool,
 ) -> Result<ExitCode> {
     let loaded = load_scene(&scene, &set)?;
     let duration = match duration {
@@ -265,6 +291,13 @@ fn run(
                 s.channels,
                 out.display()
             );
+            if !no_report {
+                // A report that cannot be drawn does not fail the run: its data are written.
+                match crate::report::write_report(&out) {
+                    Ok(r) => eprintln!("report: {}", r.html.display()),
+                    Err(e) => eprintln!("warning: no report: {e:#}"),
+                }
+            }
             Ok(ExitCode::SUCCESS)
         }
         Err(e @ sim::RunError::Solver { .. }) => {
@@ -280,7 +313,9 @@ fn run(
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let r = match cli.command {
-        Command::Run { scene, out, duration, set, quiet } => run(scene, out, duration, set, quiet),
+        Command::Run { scene, out, duration, set, quiet, no_report } => {
+            run(scene, out, duration, set, quiet, no_report)
+        }
         Command::Modal { scene, speed, modes, json, out, set } => {
             analyses::modal(&scene, &speed, modes, json, out.as_deref(), &set).map(|_| ExitCode::SUCCESS)
         }
@@ -298,6 +333,9 @@ pub fn main() -> ExitCode {
                 .map(|_| ExitCode::SUCCESS)
         }
         Command::Info { scene, set } => analyses::info(&scene, &set).map(|_| ExitCode::SUCCESS),
+        Command::Sweep(args) => sweep::sweep(&args),
+        Command::Merge(args) => sweep::merge(&args),
+        Command::Report(args) => report::run(args).map(|_| ExitCode::SUCCESS),
         Command::Plot { dir, y, orbit, out, from, to } => plot::plot(&plot::PlotArgs {
             dir: &dir,
             y: &y,

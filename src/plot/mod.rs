@@ -30,6 +30,7 @@ mod font;
 mod render;
 pub mod results;
 pub mod run_data;
+pub mod spectrum_chart;
 
 pub use results::SavePng;
 

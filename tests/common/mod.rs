@@ -22,9 +22,19 @@ pub fn load_with(text: &str, sets: &[&str]) -> LoadedScene {
 pub fn integrate(
     scene: &LoadedScene,
     dt: f64,
+    f: impl FnMut(f64, &[f64], &mut Model),
+) -> (Model, Vec<f64>, raceway_core::solver::Stats) {
+    let model = scene.build().unwrap_or_else(|e| panic!("{e}"));
+    integrate_model(scene, model, dt, f)
+}
+
+/// As [`integrate`], for a model already built (e.g. with displacement hints).
+pub fn integrate_model(
+    scene: &LoadedScene,
+    mut model: Model,
+    dt: f64,
     mut f: impl FnMut(f64, &[f64], &mut Model),
 ) -> (Model, Vec<f64>, raceway_core::solver::Stats) {
-    let mut model = scene.build().unwrap_or_else(|e| panic!("{e}"));
     let y0 = model.initial_state();
     let t_end = scene.scene.simulation.duration.value();
     let mut integ = make_integrator(&mut model, &scene.scene.simulation, &y0).expect("start");

@@ -76,9 +76,27 @@ impl Resolver<'_> {
     }
 }
 
+/// What a model is built for. Components whose fast internal dynamics a linearised analysis
+/// cannot take (a dynamic ball bearing's free balls and cage) build a quasi-static equivalent
+/// for `Analysis` (for the bearing: the Jones–Harris reaction of its ring, whose derivative is
+/// the bearing's stiffness at its operating point).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BuildPurpose {
+    /// Time integration (default): every body as the scene describes it.
+    #[default]
+    Simulation,
+    /// Static and linearised analyses: quasi-static equivalents where components have them.
+    Analysis,
+}
+
 /// Builds a [`Model`].
 #[derive(Default)]
 pub struct ModelBuilder {
+    purpose: BuildPurpose,
+    /// Displacements q of flexible bodies (by name) known before the build, e.g. a static
+    /// equilibrium: `finish` starts the bodies there, and components may read them
+    /// (a bearing places its balls for its ring's displacement).
+    flex_hints: Vec<(String, Vec<f64>)>,
     structure: Structure,
     elements: Vec<(Box<dyn ForceElement>, String)>,
     origin: String,
@@ -90,6 +108,28 @@ impl ModelBuilder {
     /// An empty builder.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// An empty builder for `purpose`.
+    pub fn for_purpose(purpose: BuildPurpose) -> Self {
+        ModelBuilder { purpose, ..Self::default() }
+    }
+
+    /// What the model is built for.
+    pub fn purpose(&self) -> BuildPurpose {
+        self.purpose
+    }
+
+    /// Start flexible body `name` at displacements `q` (all its DOFs, in order); components can
+    /// read it with [`ModelBuilder::flex_hint`].
+    pub fn hint_flex(&mut self, name: &str, q: Vec<f64>) {
+        self.flex_hints.push((name.to_string(), q));
+    }
+
+    /// The displacement hint of flexible body `flex` (an index of a body already added), if any.
+    pub fn flex_hint(&self, flex: usize) -> Option<&[f64]> {
+        let name = &self.structure.flex.get(flex)?.name;
+        self.flex_hints.iter().find(|(n, _)| n == name).map(|(_, q)| q.as_slice())
     }
 
     /// Set the scene path that errors and elements added from now on are attributed to.
@@ -218,6 +258,17 @@ impl ModelBuilder {
     /// Bind elements, merge attachments, factor mass matrices, lay out the state.
     pub fn finish(mut self) -> Result<Model, BuildError> {
         let s = &mut self.structure;
+        for (name, q) in &self.flex_hints {
+            if let Some(f) = s.flex.iter_mut().find(|f| &f.name == name)
+                && q.len() == f.dofs()
+            {
+                for (i, &v) in q.iter().enumerate() {
+                    if !f.fixed[i] {
+                        f.q0[i] = v;
+                    }
+                }
+            }
+        }
         // Merge attached bodies into their host nodes.
         for a in s.attached.clone() {
             let f = &mut s.flex[a.flex];

@@ -6,7 +6,7 @@ mod builder;
 mod component;
 mod context;
 
-pub use builder::{BuildError, ModelBuilder, Resolver};
+pub use builder::{BuildError, BuildPurpose, ModelBuilder, Resolver};
 pub use component::Component;
 pub use context::{Context, Loads};
 

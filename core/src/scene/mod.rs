@@ -18,7 +18,7 @@ pub use overrides::Override;
 pub use source::SourceMap;
 
 use crate::element::ForceElement;
-use crate::model::{BuildError, Component, Model, ModelBuilder};
+use crate::model::{BuildError, BuildPurpose, Component, Model, ModelBuilder};
 use crate::state::TolClass;
 use crate::units::{Angle, AngularVelocity, Frequency, Length, Time, Velocity};
 use serde::{Deserialize, Serialize};
@@ -526,9 +526,27 @@ impl LoadedScene {
         Ok(())
     }
 
-    /// Build the model: expand components, bind element names.
+    /// Build the model for time integration: expand components, bind element names.
     pub fn build(&self) -> Result<Model, SceneError> {
-        let mut b = ModelBuilder::new();
+        self.build_for(BuildPurpose::Simulation, &[])
+    }
+
+    /// Build the model for static and linearised analyses (components substitute their
+    /// quasi-static equivalents, see [`BuildPurpose`]).
+    pub fn build_for_analysis(&self) -> Result<Model, SceneError> {
+        self.build_for(BuildPurpose::Analysis, &[])
+    }
+
+    /// Build for `purpose`, starting the named flexible bodies at the given displacements.
+    pub fn build_for(
+        &self,
+        purpose: BuildPurpose,
+        flex_hints: &[(String, Vec<f64>)],
+    ) -> Result<Model, SceneError> {
+        let mut b = ModelBuilder::for_purpose(purpose);
+        for (name, q) in flex_hints {
+            b.hint_flex(name, q.clone());
+        }
         self.build_into(&mut b)?;
         b.finish().map_err(|e| self.build_error(e))
     }

@@ -15,6 +15,7 @@
 //! (axial u_x, radial u_y, radial u_z, tilt θ_y, tilt θ_z); `thrust_direction` "+x" means the
 //! bearing takes thrust that pushes the shaft towards +x (see [`crate::spring`]).
 
+use crate::dynamics::equivalent::BallBearingQuasiStatic;
 use crate::dynamics::land::CageLandContact;
 use crate::dynamics::pocket::BallPocketContact;
 use crate::dynamics::race::{BallRaceContact, Race};
@@ -28,7 +29,9 @@ use raceway_core::fem::material::MaterialSpec;
 use raceway_core::joint::SpeedProfile;
 use raceway_core::math::Vec3;
 use raceway_core::math::{Mat3, Quat};
-use raceway_core::model::{BodyRef, BuildError, Component, Context, Loads, ModelBuilder, Resolver};
+use raceway_core::model::{
+    BodyRef, BuildError, BuildPurpose, Component, Context, Loads, ModelBuilder, Resolver,
+};
 use raceway_core::scene::{LoadedScene, SceneError};
 use raceway_core::units::{Angle, AngularVelocity, Damping, Force, Length, Torque};
 use raceway_tribology::hertz::HertzMethod;
@@ -218,12 +221,15 @@ impl BallBearingComponent {
         )
     }
 
-    /// The Jones–Harris model of this bearing with the scene's options.
+    /// The Jones–Harris model of this bearing with the scene's options (and, for a dynamic
+    /// bearing, its `dynamics.preload_shift`).
     pub fn jones_harris(&self) -> Result<JonesHarris, GeometryError> {
         let q = &self.quasistatic;
         let options =
             JonesHarrisOptions { control: q.control, centrifugal: q.centrifugal, gyroscopic: q.gyroscopic };
-        Ok(JonesHarris::new(self.geometry()?, self.thrust_direction.sense(), options))
+        let shift = self.dynamics.as_ref().and_then(|d| d.preload_shift).map_or(0.0, |l| l.value());
+        Ok(JonesHarris::new(self.geometry()?, self.thrust_direction.sense(), options)
+            .with_preload_shift(shift))
     }
 
     /// The operating point at inner-ring speed `speed` (rad/s); errors name the key of a DOF
@@ -297,6 +303,32 @@ impl BallBearingComponent {
         }
     }
 
+    /// The inner ring as an attached body on the node (its inertia from `dynamics.inner_ring`).
+    fn add_inner_ring(
+        &self,
+        b: &mut ModelBuilder,
+        node_name: &str,
+        dy: &DynamicsSpec,
+    ) -> Result<String, BuildError> {
+        let host = b
+            .structure()
+            .find(node_name)
+            .ok_or_else(|| BuildError::at("node", format!("no node named `{node_name}`")))?;
+        let ring_name = format!("{}_inner_ring", self.name);
+        let (m, ip, id) = dy.inner_ring.map_or((0.0, 0.0, 0.0), |r| {
+            (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value())
+        });
+        b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
+            e.path = if e.path.is_empty() {
+                "dynamics.inner_ring".into()
+            } else {
+                format!("dynamics.inner_ring.{}", e.path)
+            };
+            e
+        })?;
+        Ok(ring_name)
+    }
+
     /// Expand into the dynamic bearing: inner ring on the node, balls and cage as bodies started
     /// from the Jones–Harris solution, and the contact elements.
     fn build_dynamic(
@@ -333,7 +365,16 @@ impl BallBearingComponent {
         };
         let w0 = b.structure().speeds[speed].at(0.0).speed;
         let op_speed = self.quasistatic.speed.map_or(w0, |s| s.value());
-        let op = self.operating(op_speed).map_err(build_error)?;
+        // With a displacement hint for the node (a run from the static equilibrium) the balls
+        // are placed for that ring displacement; otherwise at the `quasistatic` operating point.
+        let hint = b.flex_hint(flex).map(|q| {
+            let o = node * 5;
+            [q[o], q[o + 1], q[o + 2], q[o + 3], q[o + 4]]
+        });
+        let op = match hint {
+            Some(q) => Operating { speed: op_speed, dofs: q.map(RingDof::Displacement) },
+            None => self.operating(op_speed).map_err(build_error)?,
+        };
         let jh = self.jones_harris().map_err(build_error)?;
         let sol = jh.solve(&op).map_err(|e| {
             BuildError::at(
@@ -341,19 +382,8 @@ impl BallBearingComponent {
                 format!("the initial state (Jones–Harris at the `quasistatic` operating point) failed: {e}"),
             )
         })?;
-        let ring_name = format!("{}_inner_ring", self.name);
-        let (m, ip, id) = dy.inner_ring.map_or((0.0, 0.0, 0.0), |r| {
-            (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value())
-        });
-        b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
-            e.path = if e.path.is_empty() {
-                "dynamics.inner_ring".into()
-            } else {
-                format!("dynamics.inner_ring.{}", e.path)
-            };
-            e
-        })?;
-        if dy.initial.place_ring {
+        let ring_name = self.add_inner_ring(b, node_name, dy)?;
+        if dy.initial.place_ring && hint.is_none() {
             b.set_node_displacement(flex, node, &sol.ring_displacement);
         }
         let outer_ring = dy.outer_ring.clone().unwrap_or_else(|| "ground".into());
@@ -428,6 +458,22 @@ impl Component for BallBearingComponent {
         self.geometry().map_err(build_error)?;
         self.operating(0.0).map_err(build_error)?;
         if let (Some(dy), Some(node)) = (&self.dynamics, &self.node) {
+            if b.purpose() == BuildPurpose::Analysis {
+                let q = &self.quasistatic;
+                let options = JonesHarrisOptions {
+                    control: q.control,
+                    centrifugal: q.centrifugal,
+                    gyroscopic: q.gyroscopic,
+                };
+                self.add_inner_ring(b, node, dy)?;
+                b.add_element(Box::new(BallBearingQuasiStatic::new(
+                    self.name.clone(),
+                    node.clone(),
+                    self.bearing_data(dy),
+                    options,
+                )));
+                return Ok(());
+            }
             return self.build_dynamic(b, node, dy);
         }
         if let Some(e) = self.element() {

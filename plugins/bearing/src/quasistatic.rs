@@ -235,6 +235,13 @@ fn solve_small(a: &mut [[f64; 5]; 5], b: &mut [f64; 5], n: usize) -> bool {
 }
 
 impl JonesHarris {
+    /// Axial preload by displacement (m): the inner ring's mounting shift in its thrust direction
+    /// at zero ring displacement, as [`SpringModel::preload_shift`] (default 0).
+    pub fn with_preload_shift(mut self, shift: f64) -> Self {
+        self.spring.preload_shift = shift;
+        self
+    }
+
     /// Prepare a bearing; `sense` ±1 as in [`crate::spring`].
     pub fn new(geometry: BearingGeometry, sense: f64, options: JonesHarrisOptions) -> Self {
         let spring = SpringModel::new(&geometry, sense);
@@ -245,7 +252,8 @@ impl JonesHarris {
         let (s, c) = psi.sin_cos();
         let g = &self.geometry;
         let a0 = self.spring.a0_loaded;
-        let da = self.sense * (q[0] + g.inner_groove_radius * (q[3] * s - q[4] * c));
+        let da =
+            self.sense * (q[0] + g.inner_groove_radius * (q[3] * s - q[4] * c)) + self.spring.preload_shift;
         let dr = q[1] * c + q[2] * s;
         (a0 * g.free_contact_angle.sin() + da, a0 * g.free_contact_angle.cos() + dr)
     }
@@ -345,6 +353,32 @@ impl JonesHarris {
         (norm < 1e-8 * (1.0 + e.qi + e.qo + e.fc)).then_some(e)
     }
 
+    /// Load of the balls on the inner ring (N, N m) at a prescribed ring displacement `q` and
+    /// speed, every ball in its own Jones–Harris equilibrium — the fast path of a quasi-static
+    /// bearing element (no ring Newton, no stiffness). `warm` holds the balls' (X1, X2) between
+    /// calls (empty: start from the static placement); raceway control is outer unless the
+    /// options say inner (Jones' criterion is not applied here). None if a ball's equilibrium
+    /// fails even from a fresh start.
+    pub fn ring_reaction(&self, q: &[f64; 5], speed: f64, warm: &mut Vec<[f64; 2]>) -> Option<[f64; 5]> {
+        let z = self.geometry.ball_count;
+        let fresh = |xs: &mut Vec<[f64; 2]>| {
+            xs.clear();
+            xs.extend((0..z).map(|j| {
+                let (a1, a2) = self.shifts(q, self.spring.azimuth(j, 0.0));
+                self.initial_ball(a1, a2)
+            }));
+        };
+        if warm.len() != z {
+            fresh(warm);
+        }
+        let outer = vec![self.options.control != RacewayControl::Inner; z];
+        if let Some((f, _)) = self.reaction(q, speed, warm, &outer) {
+            return Some(f);
+        }
+        fresh(warm);
+        self.reaction(q, speed, warm, &outer).map(|(f, _)| f)
+    }
+
     /// Ball reactions on the inner ring (generalised, 5 entries) at ring displacement q, with
     /// the balls' (X1, X2) updated in place.
     fn reaction(
@@ -432,7 +466,8 @@ impl JonesHarris {
         let sa0 = g.free_contact_angle.sin().max(0.05);
         let qball = (fa.max(0.0) / (g.ball_count as f64 * sa0)).max(1e-3);
         q[0] = self.sense
-            * ((qball / self.spring.k_n).powf(2.0 / 3.0) / sa0 + g.race_clearance.0 + g.race_clearance.1);
+            * ((qball / self.spring.k_n).powf(2.0 / 3.0) / sa0 + g.race_clearance.0 + g.race_clearance.1
+                - self.spring.preload_shift);
         Self::apply_displacements(op, &mut q);
         let (idx, n) = Self::free(op);
         let scale = 1.0

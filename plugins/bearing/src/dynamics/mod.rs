@@ -15,7 +15,10 @@
 //! The component `angular_contact_ball_bearing` expands into all of this when its table has a
 //! `dynamics` sub-table, and starts the bodies from the Jones–Harris solution
 //! ([`crate::quasistatic`]): ball centres, orbital and spin velocities, cage position and speed,
-//! and (by default) the inner ring's displacement on its node.
+//! and (by default) the inner ring's displacement on its node — or, when the model is built with
+//! a displacement hint for the node's body (a run started from the static equilibrium), the balls'
+//! Jones–Harris state for that displacement. Built for analysis, the bearing is its quasi-static
+//! equivalent [`equivalent::BallBearingQuasiStatic`] instead.
 //!
 //! Choices where the paper is silent (each written in `docs/scenes.md`):
 //! - strip loads follow the Hertz line load q(x) ∝ 1 − x²/a² (notes §2.4), integrated exactly over
@@ -33,6 +36,7 @@
 //!   (so with a centred, untilted cage the strips sum to the short-bearing force of the land);
 //!   the short-bearing theory is cubic in the width, so slicing the width itself would be wrong.
 
+pub mod equivalent;
 pub mod land;
 pub mod pocket;
 pub mod race;
@@ -228,6 +232,11 @@ pub struct DynamicsSpec {
     /// Initial state.
     #[serde(default)]
     pub initial: InitialSpec,
+    /// Axial preload by displacement: the inner ring's mounting shift in the thrust direction at
+    /// zero node displacement (a fixed-position preload by spacers; default 0). Used by the
+    /// contact elements and by every Jones–Harris solution of this bearing.
+    #[serde(default)]
+    pub preload_shift: Option<Length>,
 }
 
 /// Everything a dynamic element needs to know of its bearing (a copy of the component's data;

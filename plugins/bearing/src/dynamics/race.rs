@@ -135,8 +135,18 @@ impl ForceElement for BallRaceContact {
         let l0 = free_distance - clearance;
         let (sa, ca) = g.free_contact_angle.sin_cos();
         let sense = self.bearing.thrust_direction.sense();
+        let shift = dy.preload_shift.map_or(0.0, |l| l.value());
+        if !shift.is_finite() || shift.abs() > g.centre_distance {
+            return Err(BuildError::at(
+                "dynamics.preload_shift",
+                format!(
+                    "must be smaller than the curvature-centre distance A0 = {:.4} mm",
+                    g.centre_distance * 1e3
+                ),
+            ));
+        }
         let (locus_radius, axial_offset) = if inner {
-            (0.5 * g.pitch_diameter + l0 * ca, sense * l0 * sa)
+            (0.5 * g.pitch_diameter + l0 * ca, sense * (l0 * sa + shift))
         } else {
             (0.5 * g.pitch_diameter - l0 * ca, -sense * l0 * sa)
         };

@@ -1,0 +1,201 @@
+//! `raceway::report::write_report` on run directories made by the binary: a dynamic bearing on a
+//! rigid shaft (every section drawn) and a rotor on spring bearings (no ball or cage channels,
+//! so those sections are reported absent; the modal analysis gives the bending line).
+
+use std::path::Path;
+use std::process::Command;
+
+fn raceway() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_raceway"))
+}
+
+fn scene(name: &str) -> String {
+    format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Runs `raceway run SCENE --out DIR --set ...`, asserting success.
+fn run(scene_name: &str, dir: &Path, set: &[&str]) {
+    let mut cmd = raceway();
+    cmd.args(["run", &scene(scene_name), "--quiet", "--out"]).arg(dir);
+    for s in set {
+        cmd.args(["--set", s]);
+    }
+    let out = cmd.output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+/// A PNG: signature, an IHDR chunk of a plausible size first, an IEND chunk last.
+fn check_png(path: &Path) {
+    let b = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert_eq!(b[..8], [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a], "{} is not a PNG", path.display());
+    assert_eq!(&b[12..16], b"IHDR", "{}", path.display());
+    let w = u32::from_be_bytes(b[16..20].try_into().unwrap());
+    let h = u32::from_be_bytes(b[20..24].try_into().unwrap());
+    assert!((100..=8000).contains(&w) && (100..=8000).contains(&h), "{}: {w}×{h}", path.display());
+    assert_eq!(&b[b.len() - 8..b.len() - 4], b"IEND", "{} is cut short", path.display());
+    assert!(b.len() > 5000, "{} has only {} bytes", path.display(), b.len());
+}
+
+/// Every image the page refers to exists and is a PNG; every PNG written is referred to.
+fn check_images(html: &str, dir: &Path, images: &[std::path::PathBuf]) {
+    let refs: Vec<&str> = html.split("<img src=\"").skip(1).filter_map(|s| s.split('"').next()).collect();
+    assert!(!refs.is_empty());
+    for r in &refs {
+        assert!(!r.starts_with('/'), "{r} is not a relative path");
+        check_png(&dir.join(r));
+    }
+    for p in images {
+        let rel = p.strip_prefix(dir).unwrap().to_string_lossy().replace('\\', "/");
+        assert!(refs.contains(&rel.as_str()), "{rel} is not in the page");
+    }
+}
+
+#[test]
+fn dynamic_bearing_run_gets_every_section() {
+    let dir = tempfile::tempdir().unwrap();
+    run(
+        "bearing-axial-preload.toml",
+        dir.path(),
+        &["simulation.duration=\"2 ms\"", "output.channels=[\"left\",\"shaft\"]"],
+    );
+    let s = raceway::report::write_report(dir.path()).unwrap();
+    assert_eq!(s.html, dir.path().join("report.html"));
+    let html = std::fs::read_to_string(&s.html).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>") && html.trim_end().ends_with("</html>"));
+    // run facts
+    for fact in [
+        "Table 2 left bearing, dynamic",
+        "bearing-axial-preload.toml",
+        "completed",
+        "2 ms",
+        "steps",
+        "wall time",
+    ] {
+        assert!(html.contains(fact), "the facts lack {fact:?}");
+    }
+    // every section, drawn
+    for id in ["rotor", "lateral-spectrum", "bearing-force-spectrum", "axial-spectrum", "balls", "cage"] {
+        assert!(html.contains(&format!("<h2 id=\"{id}\">")), "no section {id}");
+        let sec = s.section(id).unwrap();
+        assert!(sec.drawn, "{id} not drawn: {:?}", sec.note);
+    }
+    assert!(html.contains("Orbit of <code>shaft.n0</code>"));
+    assert!(html.contains("left.outer_race.force.y"));
+    // lines: 1×, 2× at 10000 rpm, f_VC of the 12 balls at 15°; no bending line, and why
+    assert!((s.shaft_speed_hz.unwrap() - 10_000.0 / 60.0).abs() < 1e-9);
+    let line = |l: &str| s.lines.iter().find(|x| x.label == l).map(|x| x.frequency_hz);
+    assert!((line("2×").unwrap() - 2.0 * 10_000.0 / 60.0).abs() < 1e-9);
+    let gamma = 12.3 * 15f64.to_radians().cos() / 65.004;
+    let f_vc = 12.0 * 0.5 * (10_000.0 / 60.0) * (1.0 - gamma);
+    assert!((line("f_VC").unwrap() - f_vc).abs() < 1e-9 * f_vc, "{:?}", s.lines);
+    assert!(line("1st bending").is_none());
+    assert!(html.contains("no bending line") && html.contains("free rigid bodies"), "the page says why");
+    assert!(html.contains("f_VC") && html.contains("BPFI"));
+    check_images(&html, dir.path(), &s.images);
+    let names: Vec<String> =
+        s.images.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+    for f in [
+        "rotor_orbit.png",
+        "rotor_traces.png",
+        "spectrum_lateral.png",
+        "spectrum_force_left.png",
+        "spectrum_axial.png",
+        "balls_left.png",
+        "cage_left.png",
+    ] {
+        assert!(names.iter().any(|n| n == f), "{f} not written: {names:?}");
+    }
+    assert!(!html.contains("<strong>Absent</strong>"), "nothing is absent here");
+}
+
+#[test]
+fn rotor_on_spring_bearings_reports_absent_bearing_sections() {
+    let dir = tempfile::tempdir().unwrap();
+    run(
+        "rotor-table2-ball-bearings.toml",
+        dir.path(),
+        &["simulation.duration=\"20 ms\"", "output.channels=[\"rotor.n5\",\"left.force\",\"right.force\"]"],
+    );
+    let s = raceway::report::write_report(dir.path()).unwrap();
+    let html = std::fs::read_to_string(&s.html).unwrap();
+    for id in ["rotor", "lateral-spectrum", "bearing-force-spectrum", "axial-spectrum"] {
+        assert!(s.section(id).unwrap().drawn, "{id}: {:?}", s.section(id));
+    }
+    for id in ["balls", "cage"] {
+        let sec = s.section(id).unwrap();
+        assert!(!sec.drawn, "{id} drawn without its channels");
+        let note = sec.note.as_deref().unwrap();
+        assert!(note.contains("no dynamic bearing") && note.contains("`left`"), "{note}");
+        let at = html.find(&format!("<h2 id=\"{id}\">")).unwrap();
+        assert!(html[at..].trim_start().contains("<strong>Absent</strong>"), "the page says {id} is absent");
+    }
+    assert!(html.contains("Orbit of <code>rotor.n5</code>") && html.contains("disk 0"));
+    // 5400 rpm, both bearings' f_VC and the first bending mode of the modal analysis
+    assert!((s.shaft_speed_hz.unwrap() - 90.0).abs() < 1e-9);
+    let labels: Vec<&str> = s.lines.iter().map(|l| l.label.as_str()).collect();
+    for l in ["1×", "2×", "f_VC left", "f_VC right", "1st bending"] {
+        assert!(labels.contains(&l), "{l} not marked: {labels:?}");
+    }
+    let bending = s.lines.iter().find(|l| l.label == "1st bending").unwrap();
+    assert!(bending.frequency_hz > 100.0 && bending.frequency_hz < 2000.0, "{bending:?}");
+    check_images(&html, dir.path(), &s.images);
+
+    // A run without bearing or rotor channels: only the facts and lines are left.
+    let bare = tempfile::tempdir().unwrap();
+    run(
+        "rotor-table2-ball-bearings.toml",
+        bare.path(),
+        &["simulation.duration=\"2 ms\"", "output.channels=[\"rotor.n1.u_y\"]"],
+    );
+    let s = raceway::report::write_report(bare.path()).unwrap();
+    let html = std::fs::read_to_string(&s.html).unwrap();
+    for sec in &s.sections {
+        assert!(!sec.drawn, "{} drawn", sec.id);
+        assert!(sec.note.is_some(), "{} gives no reason", sec.id);
+    }
+    assert!(html.contains("rotor.n5.u_y") && html.contains("did not record"), "{html}");
+    assert_eq!(html.matches("<strong>Absent</strong>").count(), 6);
+    assert!(s.images.is_empty());
+}
+
+#[test]
+fn not_a_run_directory_is_an_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let e = format!("{:#}", raceway::report::write_report(dir.path()).unwrap_err());
+    assert!(e.contains("index.json is missing"), "{e}");
+}
+
+#[test]
+fn run_writes_its_report_unless_told_not_to() {
+    let dir = tempfile::tempdir().unwrap();
+    let with = dir.path().join("with");
+    let out = raceway()
+        .args([
+            "run",
+            &scene("rotor-table2-ball-bearings.toml"),
+            "--quiet",
+            "--set",
+            "simulation.duration=\"5 ms\"",
+            "--out",
+        ])
+        .arg(&with)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("report.html"));
+    let html = std::fs::read_to_string(with.join("report.html")).unwrap();
+    assert!(html.contains("<img src=\"report/"), "the page shows plots");
+    let without = dir.path().join("without");
+    let out = raceway()
+        .args(["run", &scene("rotor-table2-ball-bearings.toml"), "--quiet", "--no-report"])
+        .args(["--set", "simulation.duration=\"5 ms\"", "--out"])
+        .arg(&without)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert!(without.join("channels.npy").exists() && !without.join("report.html").exists());
+    // `raceway report` writes it afterwards
+    let out = raceway().arg("report").arg(&without).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(without.join("report.html").exists());
+}
