@@ -196,6 +196,23 @@ fn results_do_not_depend_on_threads_and_shards_merge_to_the_same_bytes() {
     assert!(!d("merged/shard.json").exists());
     assert!(!String::from_utf8_lossy(&read("merged", "sweep.json")).contains("shard"));
     assert!(d("merged/cases/9_9000rpm_disk.mass=1.6kg/channels.npy").exists());
+    // the sweep and the merge write the same report; a shard writes none
+    assert!(!d("s1/report.html").exists());
+    assert_eq!(read("j2", "report.html"), read("merged", "report.html"));
+    assert_eq!(read("j2", "report/amplitude.png"), read("merged", "report/amplitude.png"));
+    let r = raceway::report::sweep::write_sweep_report(&d("merged"), None).unwrap();
+    assert_eq!(r.failed, 0);
+    // one peak per mass and channel, each at a speed of the grid, the largest amplitude of its mass
+    assert_eq!(r.peaks.len(), 4);
+    let (header, rows) = csv(&d("merged"));
+    let amp = column(&header, &rows, "disk.position.y.amplitude");
+    for p in r.peaks.iter().filter(|p| p.channel == "disk.position.y") {
+        let mass = p.group.strip_prefix("disk.mass=").unwrap();
+        let best = rows.iter().zip(&amp).filter(|(r, _)| r[3] == mass).map(|(_, a)| *a).fold(0.0, f64::max);
+        assert_eq!(p.amplitude, best, "{p:?}");
+    }
+    let html = String::from_utf8(read("merged", "report.html")).unwrap();
+    assert!(html.contains("waterfall.png") && html.contains("disk.mass=1.6 kg"), "{html}");
 
     let (header, rows) = csv(&d("merged"));
     assert_eq!(&header[..5], ["case", "label", "speed_rpm", "disk.mass", "status"]);

@@ -126,3 +126,35 @@ fn coupled_run_starts_at_the_static_equilibrium() {
     assert!(worst < 1e-6);
     assert!(((fz / n).abs() / load - 1.0).abs() < 0.01);
 }
+
+/// `dynamics.preload = F` is the shift under which the bearing alone carries F axially at rest:
+/// Jones–Harris at zero speed and zero ring displacement with that shift gives F back (1e-6),
+/// for both bearings of the asymmetric pair (12 and 15 balls, opposite thrust directions); and a
+/// shift together with a preload is refused.
+#[test]
+fn a_force_preload_is_the_shift_that_carries_it() {
+    let loaded = scene(SCENE, &[]);
+    for b in bearings_in(&loaded).unwrap() {
+        let c = &b.component;
+        let shift = c.preload_shift().unwrap();
+        let jh = c.jones_harris().unwrap();
+        let sol = jh.solve(&Operating { speed: 0.0, dofs: [RingDof::Displacement(0.0); 5] }).unwrap();
+        let sense = c.thrust_direction.sense();
+        eprintln!(
+            "measured: {} shift {:.3} µm carries {:.3} N",
+            c.name,
+            shift * 1e6,
+            -sense * sol.reaction[0]
+        );
+        assert!(shift > 20e-6 && shift < 40e-6, "{shift}");
+        assert!((-sense * sol.reaction[0] / 1180.0 - 1.0).abs() < 1e-6, "{:?}", sol.reaction);
+    }
+    let both = LoadedScene::from_file(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(SCENE),
+        &[Override::parse("left.dynamics.preload_shift=\"30 um\"").unwrap()],
+    )
+    .unwrap()
+    .build();
+    let e = format!("{}", both.err().expect("shift and preload together"));
+    assert!(e.contains("dynamics.preload") && e.contains("not both"), "{e}");
+}

@@ -105,7 +105,9 @@ fn dynamic_bearing_run_gets_every_section() {
     ] {
         assert!(names.iter().any(|n| n == f), "{f} not written: {names:?}");
     }
-    assert!(!html.contains("<strong>Absent</strong>"), "nothing is absent here");
+    // at a constant speed there is no run-up; everything else is drawn
+    assert_eq!(html.matches("<strong>Absent</strong>").count(), 1, "only the run-up is absent");
+    assert!(s.section("run-up").unwrap().note.as_deref().unwrap().contains("not a ramp"));
 }
 
 #[test]
@@ -154,7 +156,7 @@ fn rotor_on_spring_bearings_reports_absent_bearing_sections() {
         assert!(sec.note.is_some(), "{} gives no reason", sec.id);
     }
     assert!(html.contains("rotor.n5.u_y") && html.contains("did not record"), "{html}");
-    assert_eq!(html.matches("<strong>Absent</strong>").count(), 6);
+    assert_eq!(html.matches("<strong>Absent</strong>").count(), 7);
     assert!(s.images.is_empty());
 }
 
@@ -198,4 +200,32 @@ fn run_writes_its_report_unless_told_not_to() {
     let out = raceway().arg("report").arg(&without).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(without.join("report.html").exists());
+}
+
+/// A run whose shaft speed is a ramp gets the run-up section: amplitude against speed drawn,
+/// its data in report/runup.csv, the peak in the summary at a speed inside the ramp.
+#[test]
+fn a_ramp_gets_a_run_up_diagram() {
+    let dir = tempfile::tempdir().unwrap();
+    run(
+        "rotor-table2-ball-bearings.toml",
+        dir.path(),
+        &[
+            "simulation.duration=\"0.6 s\"",
+            "component.0.speed={ from = \"3000 rpm\", to = \"6000 rpm\", duration = \"0.6 s\" }",
+            "output.channels=[\"rotor.n5\"]",
+        ],
+    );
+    let s = raceway::report::write_report(dir.path()).unwrap();
+    assert!(s.section("run-up").unwrap().drawn, "{:?}", s.section("run-up"));
+    let p = s.run_up_peak.clone().unwrap();
+    assert!(p.speed_rpm > 3000.0 && p.speed_rpm < 6000.0, "{p:?}");
+    assert!(p.amplitude > 0.0 && p.amplitude >= 0.99 * p.amplitude_y.max(p.amplitude_z), "{p:?}");
+    let csv = std::fs::read_to_string(dir.path().join("report/runup.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert!(rows[0].starts_with("speed_rpm,") && rows.len() > 10, "{} rows", rows.len());
+    let speeds: Vec<f64> = rows[1..].iter().map(|r| r.split(',').next().unwrap().parse().unwrap()).collect();
+    assert!(speeds.windows(2).all(|w| w[1] > w[0]), "speeds rise along the ramp");
+    let html = std::fs::read_to_string(&s.html).unwrap();
+    assert!(html.contains("report/runup.png") && html.contains("Peak orbit radius"));
 }

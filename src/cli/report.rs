@@ -11,7 +11,8 @@ use std::path::PathBuf;
 /// are listed as absent.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ReportArgs {
-    /// Run directory (written by `raceway run SCENE --out DIR`).
+    /// Run directory (written by `raceway run SCENE --out DIR`), or a sweep directory (`raceway
+    /// sweep`, `raceway merge`: amplitude against speed, its peaks and the waterfall).
     pub dir: PathBuf,
     /// Write report.html and its report/ images here instead of DIR (created if missing).
     #[arg(long, short)]
@@ -23,6 +24,11 @@ pub struct ReportArgs {
 
 /// Runs `raceway report`.
 pub fn run(args: ReportArgs) -> Result<()> {
+    if crate::report::sweep::is_sweep(&args.dir) {
+        let r = crate::report::sweep::write_sweep_report(&args.dir, args.out.as_deref())?;
+        eprintln!("wrote {} (sweep: amplitude against speed, peaks, waterfall)", r.html.display());
+        return Ok(());
+    }
     let summary = write_report_with(&args.dir, &ReportOptions { out_dir: args.out, svg: args.svg })?;
     let drawn: Vec<&str> = summary.sections.iter().filter(|s| s.drawn).map(|s| s.id.as_str()).collect();
     let absent: Vec<&str> = summary.sections.iter().filter(|s| !s.drawn).map(|s| s.id.as_str()).collect();

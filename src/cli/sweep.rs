@@ -54,6 +54,9 @@ pub struct SweepArgs {
     /// No progress bar and no line per case.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Do not write DIR/report.html (amplitude against speed, peaks, waterfall) afterwards.
+    #[arg(long)]
+    pub no_report: bool,
 }
 
 /// The arguments of `raceway merge`.
@@ -202,12 +205,17 @@ pub fn sweep(args: &SweepArgs) -> Result<ExitCode> {
             plan.cases.len(),
             args.out.display()
         ),
-        None => eprintln!(
-            "sweep of {} cases ({grid}) in {wall:.2} s wall with {threads}: wrote {} and cases/ in {}",
-            outcome.cases,
-            outcome.files.join(", "),
-            args.out.display()
-        ),
+        None => {
+            eprintln!(
+                "sweep of {} cases ({grid}) in {wall:.2} s wall with {threads}: wrote {} and cases/ in {}",
+                outcome.cases,
+                outcome.files.join(", "),
+                args.out.display()
+            );
+            if !args.no_report {
+                write_report(&args.out);
+            }
+        }
     }
     Ok(failures(&outcome))
 }
@@ -224,5 +232,14 @@ pub fn merge(args: &MergeArgs) -> Result<ExitCode> {
         outcome.files.join(", "),
         args.out.display()
     );
+    write_report(&args.out);
     Ok(failures(&outcome))
+}
+
+/// The sweep's report.html; a report that cannot be drawn does not fail the sweep.
+fn write_report(dir: &std::path::Path) {
+    match crate::report::sweep::write_sweep_report(dir, None) {
+        Ok(r) => eprintln!("report: {}", r.html.display()),
+        Err(e) => eprintln!("warning: no report: {e:#}"),
+    }
 }

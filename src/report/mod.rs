@@ -31,6 +31,7 @@
 
 mod html;
 pub mod scene;
+pub mod sweep;
 mod toml_text;
 
 use crate::plot::channels::{display_unit, orbit_chart, time_trace_chart};
@@ -39,6 +40,7 @@ use crate::plot::spectrum_chart::{Marker, SpectrumChart, spectrum_chart};
 use crate::plot::{Chart, Series, save_grid_png};
 use anyhow::{Context as _, Result};
 use html::{esc, text};
+use raceway_core::analysis::runup::{self, RunUpOptions, RunUpPoint, run_up};
 use raceway_core::analysis::spectrum::peaks;
 use raceway_core::joint::SpeedProfile;
 use scene::{Bearing, RotorNode, SceneInfo, first_bending};
@@ -97,8 +99,26 @@ pub struct ReportSummary {
     pub lines: Vec<ExpectedLine>,
     /// Shaft speed the lines are marked at (Hz), if known.
     pub shaft_speed_hz: Option<f64>,
+    /// For a run whose shaft speed is a ramp: the largest orbit radius of the rotor node and
+    /// the speed of its window (the run-up section).
+    pub run_up_peak: Option<RunUpPeak>,
     /// What the report could not find out (scene not rebuilt, modal analysis refused, ...).
     pub notes: Vec<String>,
+}
+
+/// The peak of a run-up: window of largest amplitude.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RunUpPeak {
+    /// The rotor node.
+    pub node: String,
+    /// Mean shaft speed over the window (rpm).
+    pub speed_rpm: f64,
+    /// Largest distance of the orbit from the window's mean centre (m).
+    pub amplitude: f64,
+    /// Half peak-to-peak of u_y and of u_z in the windows of their own peaks (m).
+    pub amplitude_y: f64,
+    /// See `amplitude_y`.
+    pub amplitude_z: f64,
 }
 
 impl ReportSummary {
@@ -144,6 +164,7 @@ pub fn write_report_with(dir: &Path, opts: &ReportOptions) -> Result<ReportSumma
     body.push_str(&r.lines_html(speed.as_ref()));
     let sections = [
         ("rotor", "Rotor orbit and time traces"),
+        ("run-up", "Run-up: amplitude against speed"),
         ("lateral-spectrum", "Spectrum of the lateral displacement"),
         ("bearing-force-spectrum", "Spectrum of the bearing force"),
         ("axial-spectrum", "Axial spectrum"),
@@ -153,6 +174,7 @@ pub fn write_report_with(dir: &Path, opts: &ReportOptions) -> Result<ReportSumma
     for (id, title) in sections {
         let s = match id {
             "rotor" => r.rotor_section(rotor.as_ref()),
+            "run-up" => r.run_up_section(rotor.as_ref()),
             "lateral-spectrum" => r.lateral_spectrum(rotor.as_ref()),
             "bearing-force-spectrum" => r.bearing_force_spectrum(),
             "axial-spectrum" => r.axial_spectrum(rotor.as_ref()),
@@ -217,6 +239,7 @@ pub fn write_report_with(dir: &Path, opts: &ReportOptions) -> Result<ReportSumma
         sections: r.sections,
         lines: r.lines,
         shaft_speed_hz: speed.map(|s| s.hz),
+        run_up_peak: r.run_up_peak,
         notes: r.notes,
     })
 }
@@ -266,6 +289,7 @@ struct Report<'a> {
     /// Notes of the expected-lines section.
     line_notes: Vec<String>,
     notes: Vec<String>,
+    run_up_peak: Option<RunUpPeak>,
 }
 
 /// Fewest samples a spectrum is drawn from.
@@ -295,6 +319,7 @@ impl<'a> Report<'a> {
             line_rows: Vec::new(),
             line_notes: Vec::new(),
             notes: Vec::new(),
+            run_up_peak: None,
         }
     }
 
@@ -628,6 +653,94 @@ impl<'a> Report<'a> {
             self.figure("rotor_traces", &traces, 1, TRACE, &format!("Time traces of `{}`.", node.node));
         s.drawn |= ok;
         s.html.push_str(&h);
+        s
+    }
+
+    /// Amplitude of the rotor node against the instantaneous speed, when the speed is a ramp
+    /// (windows of 4 revolutions, [`raceway_core::analysis::runup`]); also `report/runup.csv`.
+    fn run_up_section(&mut self, rotor: Option<&RotorNode>) -> Section {
+        let Some(node) = rotor else {
+            return Section::absent(self.no_rotor());
+        };
+        let profile = match self.info.speed_of(&node.body) {
+            Some(p @ SpeedProfile::Ramp { .. }) => p,
+            _ => {
+                return Section::absent(format!(
+                    "the speed of `{}` is not a ramp: give it `speed = {{ from = \"…\", to = \"…\", duration = \"…\" }}` for a run-up",
+                    node.body
+                ));
+            }
+        };
+        let (Some(y), Some(z)) =
+            (self.channel(&format!("{}.u_y", node.node)), self.channel(&format!("{}.u_z", node.node)))
+        else {
+            return Section::absent(format!("the run did not record `{0}.u_y` and `{0}.u_z`", node.node));
+        };
+        let speed = |t: f64| profile.at(t).speed;
+        let opts = RunUpOptions::default();
+        let orbit = run_up(&self.time, &[&y.values, &z.values], speed, opts);
+        let py = run_up(&self.time, &[&y.values], speed, opts);
+        let pz = run_up(&self.time, &[&z.values], speed, opts);
+        let (Some(top), Some(ty), Some(tz)) = (runup::peak(&orbit), runup::peak(&py), runup::peak(&pz))
+        else {
+            return Section::absent("the record is shorter than one window of 4 revolutions");
+        };
+        let rpm = |w: f64| w * 30.0 / PI;
+        let (scale, unit) = display_unit(&y.unit, orbit.iter().map(|p| &p.amplitude));
+        let xs = |p: &[RunUpPoint]| p.iter().map(|q| rpm(q.speed)).collect::<Vec<_>>();
+        let ys = |p: &[RunUpPoint]| p.iter().map(|q| q.amplitude * scale).collect::<Vec<_>>();
+        let chart = Chart::new(
+            &format!("run-up of {}: amplitude against shaft speed", node.node),
+            "shaft speed (rpm)",
+            &format!("amplitude ({unit})"),
+        )
+        .line("orbit radius", xs(&orbit), ys(&orbit))
+        .dashed("u_y half peak-to-peak", xs(&py), ys(&py))
+        .dashed("u_z half peak-to-peak", xs(&pz), ys(&pz))
+        .vline(rpm(top.speed), &format!("peak {:.0} rpm", rpm(top.speed)));
+        let mut s = Section::default();
+        let _ = writeln!(
+            s.html,
+            "<p>Peak orbit radius <strong>{:.4} {unit}</strong> at <strong>{:.0} rpm</strong>; u_y peaks at {:.4} {unit} ({:.0} rpm), u_z at {:.4} {unit} ({:.0} rpm). Windows of {} revolutions; in a run-up the peak lags the steady critical speed by more the faster the ramp.</p>",
+            top.amplitude * scale,
+            rpm(top.speed),
+            ty.amplitude * scale,
+            rpm(ty.speed),
+            tz.amplitude * scale,
+            rpm(tz.speed),
+            opts.revolutions
+        );
+        let (ok, h) = self.figure(
+            "runup",
+            &[chart],
+            1,
+            SPECTRUM,
+            &format!("Amplitude of `{}` against the instantaneous shaft speed of the ramp.", node.node),
+        );
+        s.drawn = ok;
+        s.html.push_str(&h);
+        let mut csv = String::from("speed_rpm,time_s,orbit_radius_m,u_y_amplitude_m,u_z_amplitude_m\n");
+        for ((o, a), b) in orbit.iter().zip(&py).zip(&pz) {
+            let _ =
+                writeln!(csv, "{},{},{},{},{}", rpm(o.speed), o.time, o.amplitude, a.amplitude, b.amplitude);
+        }
+        let path = self.img_dir.join("runup.csv");
+        match std::fs::write(&path, csv) {
+            Ok(()) => {
+                let _ = writeln!(
+                    s.html,
+                    "<p class=\"note\">Data: <a href=\"{IMAGES}/runup.csv\">runup.csv</a>.</p>"
+                );
+            }
+            Err(e) => self.notes.push(format!("cannot write {}: {e}", path.display())),
+        }
+        self.run_up_peak = Some(RunUpPeak {
+            node: node.node.clone(),
+            speed_rpm: rpm(top.speed),
+            amplitude: top.amplitude,
+            amplitude_y: ty.amplitude,
+            amplitude_z: tz.amplitude,
+        });
         s
     }
 

@@ -153,7 +153,14 @@ fn split_top_level(s: &str) -> Vec<String> {
 }
 
 impl Vary {
-    /// Parses `KEY=V1,V2,...` (commas inside `[...]`, `{...}` or quotes do not split).
+    /// The scene keys set together: `KEY1+KEY2` sets each to the same value (two bearings'
+    /// preloads varied as one).
+    pub fn keys(&self) -> impl Iterator<Item = &str> {
+        self.key.split('+').map(str::trim)
+    }
+
+    /// Parses `KEY=V1,V2,...` or `KEY1+KEY2=V1,V2,...` (commas inside `[...]`, `{...}` or
+    /// quotes do not split).
     ///
     /// # Errors
     /// No `=`, an empty key segment, an empty value.
@@ -169,9 +176,11 @@ impl Vary {
             if v.is_empty() {
                 bail!("`--vary {s}`: a value is empty; separate the values by single commas");
             }
-            // the same checks as --set
-            Override::parse(&format!("{key}={v}"))
-                .map_err(|e| anyhow::anyhow!("{}", e.replace("--set", "--vary")))?;
+            // the same checks as --set, for each key set together
+            for k in key.split('+') {
+                Override::parse(&format!("{}={v}", k.trim()))
+                    .map_err(|e| anyhow::anyhow!("{}", e.replace("--set", "--vary")))?;
+            }
         }
         Ok(Vary { key: key.to_string(), values })
     }
@@ -299,6 +308,10 @@ mod tests {
         assert!(format!("{:#}", Vary::parse("a.b").unwrap_err()).contains("--vary KEY=V1,V2"));
         assert!(format!("{:#}", Vary::parse("a.b=1,,2").unwrap_err()).contains("empty"));
         assert!(format!("{:#}", Vary::parse("a..b=1").unwrap_err()).contains("empty segment"));
+        // keys joined by `+` take the same value
+        let v = Vary::parse("left.dynamics.preload+right.dynamics.preload=250N,1180N").unwrap();
+        assert_eq!(v.keys().collect::<Vec<_>>(), ["left.dynamics.preload", "right.dynamics.preload"]);
+        assert!(format!("{:#}", Vary::parse("a+=1").unwrap_err()).contains("empty"));
     }
 
     #[test]

@@ -230,7 +230,7 @@ fn case_overrides(plan: &Plan, table: &toml::Table, case: &Case) -> Result<Vec<O
         o.push(Override { path: "output.start".into(), value: toml_string(t) });
     }
     for (v, value) in plan.varies.iter().zip(&case.values) {
-        o.push(Override { path: v.key.clone(), value: value.clone() });
+        o.extend(v.keys().map(|k| Override { path: k.to_string(), value: value.clone() }));
     }
     Ok(o)
 }

@@ -7,6 +7,7 @@
 pub mod campbell;
 pub mod linear;
 pub mod modal;
+pub mod runup;
 pub mod spectrum;
 pub mod statics;
 pub mod unbalance;
@@ -14,6 +15,7 @@ pub mod unbalance;
 pub use campbell::{CampbellResult, Critical, campbell};
 pub use linear::{AnalysisError, Linearization, linearize, static_equilibrium};
 pub use modal::{ModalResult, Mode, Whirl, modal};
+pub use runup::{RunUpOptions, RunUpPoint, run_up};
 pub use spectrum::{
     Peak, Spectrum, SpectrumError, Window, amplitude_spectrum, dominant_frequency, peaks, rms,
 };

@@ -227,9 +227,57 @@ impl BallBearingComponent {
         let q = &self.quasistatic;
         let options =
             JonesHarrisOptions { control: q.control, centrifugal: q.centrifugal, gyroscopic: q.gyroscopic };
-        let shift = self.dynamics.as_ref().and_then(|d| d.preload_shift).map_or(0.0, |l| l.value());
+        let shift = self.preload_shift()?;
         Ok(JonesHarris::new(self.geometry()?, self.thrust_direction.sense(), options)
             .with_preload_shift(shift))
+    }
+
+    /// The fixed-position preload shift of a dynamic bearing (m): `dynamics.preload_shift`, or
+    /// the static Jones–Harris axial displacement under `dynamics.preload` (0 without either).
+    pub fn preload_shift(&self) -> Result<f64, GeometryError> {
+        let Some(dy) = &self.dynamics else { return Ok(0.0) };
+        match (dy.preload_shift, dy.preload) {
+            (Some(_), Some(_)) => Err(GeometryError {
+                key: "dynamics.preload".into(),
+                message:
+                    "give the preload either as a force (`preload`) or as a shift (`preload_shift`), not both"
+                        .into(),
+            }),
+            (Some(s), None) => Ok(s.value()),
+            (None, None) => Ok(0.0),
+            (None, Some(f)) => {
+                let f = f.value();
+                if !f.is_finite() || f <= 0.0 {
+                    return Err(GeometryError {
+                        key: "dynamics.preload".into(),
+                        message: format!("must be a positive axial force, got {f} N"),
+                    });
+                }
+                let jh = JonesHarris::new(
+                    self.geometry()?,
+                    self.thrust_direction.sense(),
+                    JonesHarrisOptions::default(),
+                );
+                let sense = self.thrust_direction.sense();
+                let mut dofs = [RingDof::Displacement(0.0); 5];
+                dofs[0] = RingDof::Force(sense * f);
+                let sol = jh.solve(&Operating { speed: 0.0, dofs }).map_err(|e| GeometryError {
+                    key: "dynamics.preload".into(),
+                    message: format!("no static Jones–Harris solution at {f} N axial: {e}"),
+                })?;
+                Ok(sense * sol.ring_displacement[0])
+            }
+        }
+    }
+
+    /// The dynamics spec with a force preload turned into its shift (what the elements use).
+    fn resolved_dynamics(&self, dy: &DynamicsSpec) -> Result<DynamicsSpec, BuildError> {
+        let mut dy = dy.clone();
+        if dy.preload.is_some() {
+            dy.preload_shift = Some(Length::si(self.preload_shift().map_err(build_error)?));
+            dy.preload = None;
+        }
+        Ok(dy)
     }
 
     /// The operating point at inner-ring speed `speed` (rad/s); errors name the key of a DOF
@@ -458,6 +506,7 @@ impl Component for BallBearingComponent {
         self.geometry().map_err(build_error)?;
         self.operating(0.0).map_err(build_error)?;
         if let (Some(dy), Some(node)) = (&self.dynamics, &self.node) {
+            let dy = &self.resolved_dynamics(dy)?;
             if b.purpose() == BuildPurpose::Analysis {
                 let q = &self.quasistatic;
                 let options = JonesHarrisOptions {

@@ -46,7 +46,7 @@ use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, Lu
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::math::Vec3;
 use raceway_core::model::{BodyRef, BuildError, Context, Kinematics, Resolver};
-use raceway_core::units::{Inertia, Length, Mass, Velocity};
+use raceway_core::units::{Force, Inertia, Length, Mass, Velocity};
 use raceway_tribology::ehl::{FilmThickness, HamrockDowson};
 use raceway_tribology::hertz::{HertzMethod, PointContact};
 use raceway_tribology::hydro::{BreweHamrock, LandHydrodynamics, PocketHydrodynamics, ShortBearingPiFilm};
@@ -237,6 +237,13 @@ pub struct DynamicsSpec {
     /// contact elements and by every Jones–Harris solution of this bearing.
     #[serde(default)]
     pub preload_shift: Option<Length>,
+    /// Axial preload by force, the usual way to state it: converted, when the scene is built, to
+    /// the `preload_shift` under which this bearing carries that axial force alone at rest (the
+    /// static Jones–Harris axial displacement at the force). Two bearings of a pair given the
+    /// same preload then both carry it at the rotor's axial equilibrium, whatever their
+    /// geometries. Not with `preload_shift`.
+    #[serde(default)]
+    pub preload: Option<Force>,
 }
 
 /// Everything a dynamic element needs to know of its bearing (a copy of the component's data;

@@ -1,0 +1,250 @@
+//! The report of a sweep directory (`raceway sweep`, `raceway merge`): amplitude against speed
+//! of every measured channel, one line per combination of `--vary` values, the speed of each
+//! peak, and the waterfall the sweep drew; written to `DIR/report.html` with its images in
+//! `DIR/report/`.
+
+use super::html::{esc, table, text};
+use crate::plot::channels::display_unit;
+use crate::plot::{Chart, save_grid_png};
+use anyhow::{Context as _, Result, bail};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The largest amplitude of one channel over the speeds of one combination of `--vary` values.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SweepPeak {
+    /// The `--vary` values, `key=value` joined by `, ` (empty without `--vary`).
+    pub group: String,
+    /// Channel.
+    pub channel: String,
+    /// Speed of the peak (rpm).
+    pub speed_rpm: f64,
+    /// Its amplitude (half peak-to-peak, in the channel's unit).
+    pub amplitude: f64,
+}
+
+/// What [`write_sweep_report`] wrote.
+#[derive(Clone, Debug, Serialize)]
+pub struct SweepReport {
+    /// The page.
+    pub html: PathBuf,
+    /// Images written.
+    pub images: Vec<PathBuf>,
+    /// Per group and channel, the peak over the speeds.
+    pub peaks: Vec<SweepPeak>,
+    /// Cases that failed (left out of the curves).
+    pub failed: usize,
+}
+
+/// Whether `dir` holds a sweep (its `sweep.json`).
+pub fn is_sweep(dir: &Path) -> bool {
+    dir.join("sweep.json").is_file()
+}
+
+/// One completed case: its speed (rpm) and the amplitude of each channel.
+type Row = (f64, Vec<f64>);
+
+fn str_of<'a>(v: &'a serde_json::Value, key: &str) -> Option<&'a str> {
+    v.get(key)?.as_str()
+}
+
+/// Writes `dir/report.html` for the sweep in `dir` (with `out` instead of `dir` when given).
+pub fn write_sweep_report(dir: &Path, out: Option<&Path>) -> Result<SweepReport> {
+    let json_path = dir.join("sweep.json");
+    let json: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(&json_path)
+            .with_context(|| format!("cannot read {}", json_path.display()))?,
+    )
+    .with_context(|| format!("{} is not a sweep's JSON", json_path.display()))?;
+    let csv_path = dir.join("sweep.csv");
+    let csv =
+        std::fs::read_to_string(&csv_path).with_context(|| format!("cannot read {}", csv_path.display()))?;
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().map(|h| h.split(',').collect()).unwrap_or_default();
+    let col = |name: &str| header.iter().position(|h| *h == name);
+    let (Some(speed_col), Some(status_col)) = (col("speed_rpm"), col("status")) else {
+        bail!("{} has no `speed_rpm` and `status` columns", csv_path.display());
+    };
+    let keys: Vec<String> = json
+        .get("varies")
+        .and_then(|v| v.as_array())
+        .map(|a| a.iter().filter_map(|v| str_of(v, "key").map(str::to_string)).collect())
+        .unwrap_or_default();
+    let channels: Vec<(String, String)> = json
+        .get("channels")
+        .and_then(|v| v.as_array())
+        .map(|a| {
+            a.iter()
+                .filter_map(|c| {
+                    Some((str_of(c, "name")?.to_string(), str_of(c, "unit").unwrap_or("").to_string()))
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    // rows: (group, speed, status, amplitude per channel); the key columns follow speed_rpm
+    let key_cols: Vec<usize> = keys.iter().filter_map(|k| col(k)).collect();
+    let mut groups: BTreeMap<usize, (String, Vec<Row>)> = BTreeMap::new();
+    let mut order: Vec<String> = Vec::new();
+    let mut failed = 0;
+    for line in lines {
+        // a `--vary` value may hold commas inside quotes: split as the sweep wrote it
+        let cells = split_csv(line);
+        if cells.get(status_col).map(String::as_str) != Some("completed") {
+            failed += 1;
+            continue;
+        }
+        let group = keys
+            .iter()
+            .zip(&key_cols)
+            .map(|(k, &c)| format!("{k}={}", cells.get(c).map_or("", String::as_str)))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let gi = order.iter().position(|g| *g == group).unwrap_or_else(|| {
+            order.push(group.clone());
+            order.len() - 1
+        });
+        let speed: f64 = cells.get(speed_col).and_then(|s| s.parse().ok()).unwrap_or(f64::NAN);
+        let amps = channels
+            .iter()
+            .map(|(n, _)| {
+                col(&format!("{n}.amplitude"))
+                    .and_then(|c| cells.get(c))
+                    .and_then(|s| s.parse().ok())
+                    .unwrap_or(f64::NAN)
+            })
+            .collect();
+        groups.entry(gi).or_insert_with(|| (group, Vec::new())).1.push((speed, amps));
+    }
+    let out = out.unwrap_or(dir);
+    let img_dir = out.join("report");
+    std::fs::create_dir_all(&img_dir).with_context(|| format!("cannot create {}", img_dir.display()))?;
+    let mut charts = Vec::new();
+    let mut peaks = Vec::new();
+    for (ci, (name, unit)) in channels.iter().enumerate() {
+        let all = groups.values().flat_map(|(_, rows)| rows.iter().map(move |r| &r.1[ci]));
+        let (scale, shown) = display_unit(unit, all);
+        let mut chart = Chart::new(
+            &format!("{name}: amplitude against speed"),
+            "speed (rpm)",
+            &format!("half peak-to-peak ({shown})"),
+        );
+        for (group, rows) in groups.values() {
+            let mut rows: Vec<&Row> = rows.iter().filter(|r| r.1[ci].is_finite()).collect();
+            rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+            if rows.is_empty() {
+                continue;
+            }
+            let label = if group.is_empty() { name.as_str() } else { group.as_str() };
+            chart = chart.line(
+                label,
+                rows.iter().map(|r| r.0).collect::<Vec<_>>(),
+                rows.iter().map(|r| r.1[ci] * scale).collect::<Vec<_>>(),
+            );
+            let top = rows.iter().max_by(|a, b| a.1[ci].total_cmp(&b.1[ci])).expect("not empty");
+            peaks.push(SweepPeak {
+                group: group.clone(),
+                channel: name.clone(),
+                speed_rpm: top.0,
+                amplitude: top.1[ci],
+            });
+        }
+        charts.push(chart);
+    }
+    let mut images = Vec::new();
+    let mut body = String::new();
+    let title = str_of(&json, "scene_name").unwrap_or("sweep").to_string();
+    let _ = writeln!(
+        body,
+        "<h1>Sweep report: {}</h1>\n<p class=\"note\">Scene <code>{}</code>, speeds <code>{}</code>{}; each case {} simulated{}; {} cases{}.</p>",
+        esc(&title),
+        esc(str_of(&json, "scene").unwrap_or("?")),
+        esc(str_of(&json, "speeds").unwrap_or("?")),
+        keys.iter().map(|k| format!(", varied <code>{}</code>", esc(k))).collect::<String>(),
+        esc(str_of(&json, "duration").unwrap_or("the scene's duration")),
+        str_of(&json, "settle").map(|s| format!(", measured after {}", esc(s))).unwrap_or_default(),
+        groups.values().map(|g| g.1.len()).sum::<usize>() + failed,
+        if failed > 0 { format!(", <strong>{failed} failed</strong> (left out)") } else { String::new() },
+    );
+    body.push_str("<h2 id=\"amplitude\">Amplitude against speed</h2>\n");
+    if charts.is_empty() {
+        body.push_str("<p class=\"absent\"><strong>Absent</strong>: the sweep measured no channel.</p>\n");
+    } else {
+        let path = img_dir.join("amplitude.png");
+        save_grid_png(&path, &charts, 1, 1100, 420)?;
+        images.push(path);
+        body.push_str("<figure><img src=\"report/amplitude.png\" alt=\"amplitude against speed\"><figcaption>Half peak-to-peak amplitude of each measured channel over the recorded part of each case, one line per combination of the varied values.</figcaption></figure>\n");
+        let rows: Vec<Vec<String>> = peaks
+            .iter()
+            .map(|p| {
+                let unit = channels.iter().find(|c| c.0 == p.channel).map_or("", |c| c.1.as_str());
+                let (scale, shown) = display_unit(unit, [&p.amplitude]);
+                vec![
+                    text(&format!("`{}`", p.channel)),
+                    esc(if p.group.is_empty() { "—" } else { &p.group }),
+                    format!("{:.0}", p.speed_rpm),
+                    format!("{:.4} {}", p.amplitude * scale, esc(&shown)),
+                ]
+            })
+            .collect();
+        body.push_str(&table(&["channel", "values", "peak speed (rpm)", "peak amplitude"], &rows));
+    }
+    body.push_str("<h2 id=\"waterfall\">Waterfall</h2>\n");
+    if dir.join("waterfall.png").is_file() {
+        let rel = if out == dir {
+            "waterfall.png".to_string()
+        } else {
+            dir.join("waterfall.png").display().to_string()
+        };
+        let _ = writeln!(
+            body,
+            "<figure><img src=\"{}\" alt=\"waterfall\"><figcaption>Spectra of <code>{}</code> stacked by speed, 1× and 2× order lines (the sweep's <code>waterfall.png</code>).</figcaption></figure>",
+            esc(&rel),
+            esc(json.get("waterfall").and_then(|w| str_of(w, "name")).unwrap_or("?"))
+        );
+    } else {
+        body.push_str(
+            "<p class=\"absent\"><strong>Absent</strong>: no waterfall.png in the sweep directory.</p>\n",
+        );
+    }
+    body.push_str("<p class=\"note\">Each case's own run report: <code>raceway report DIR/cases/&lt;case&gt;</code>.</p>\n");
+    let page = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>raceway sweep: {}</title>\n<style>\n{}</style>\n</head>\n<body>\n{body}</body>\n</html>\n",
+        esc(&title),
+        super::html::STYLE
+    );
+    let html = out.join("report.html");
+    std::fs::write(&html, page).with_context(|| format!("cannot write {}", html.display()))?;
+    Ok(SweepReport { html, images, peaks, failed })
+}
+
+/// Splits one CSV line at commas outside double quotes, unquoting quoted fields.
+fn split_csv(line: &str) -> Vec<String> {
+    let (mut out, mut cur, mut quoted) = (Vec::new(), String::new(), false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => out.push(std::mem::take(&mut cur)),
+            c => cur.push(c),
+        }
+    }
+    out.push(cur);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::split_csv;
+
+    #[test]
+    fn csv_fields_with_quotes() {
+        assert_eq!(split_csv(r#"1,"a,b",c"#), ["1", "a,b", "c"]);
+        assert_eq!(split_csv(r#""x""y",2"#), [r#"x"y"#, "2"]);
+    }
+}
