@@ -155,6 +155,7 @@ fn a_force_preload_is_the_shift_that_carries_it() {
     )
     .unwrap()
     .build();
-    let e = format!("{}", both.err().expect("shift and preload together"));
+    let Err(e) = both else { panic!("shift and preload together were accepted") };
+    let e = e.to_string();
     assert!(e.contains("dynamics.preload") && e.contains("not both"), "{e}");
 }
