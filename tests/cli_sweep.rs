@@ -211,6 +211,17 @@ fn results_do_not_depend_on_threads_and_shards_merge_to_the_same_bytes() {
         let best = rows.iter().zip(&amp).filter(|(r, _)| r[3] == mass).map(|(_, a)| *a).fold(0.0, f64::max);
         assert_eq!(p.amplitude, best, "{p:?}");
     }
+    // order tracking: 1× and 2× for each mass (no bearings in this scene); the 1× amplitude at
+    // its peak speed is the unbalance line of that case's spectrum (its first peak in sweep.csv)
+    assert_eq!(r.orders.len(), 4, "{:?}", r.orders);
+    let peak1 = column(&header, &rows, "disk.position.y.peak1_amplitude");
+    let speed = column(&header, &rows, "speed_rpm");
+    for o in r.orders.iter().filter(|o| o.label == "1×") {
+        let mass = o.group.strip_prefix("disk.mass=").unwrap();
+        let i = (0..rows.len()).find(|&i| rows[i][3] == mass && speed[i] == o.speed_rpm).unwrap();
+        assert!((o.amplitude / peak1[i] - 1.0).abs() < 0.05, "{o:?} vs {}", peak1[i]);
+    }
+    assert!(d("merged/report/orders.png").exists());
     let html = String::from_utf8(read("merged", "report.html")).unwrap();
     assert!(html.contains("waterfall.png") && html.contains("disk.mass=1.6 kg"), "{html}");
 

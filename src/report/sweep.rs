@@ -34,8 +34,177 @@ pub struct SweepReport {
     pub images: Vec<PathBuf>,
     /// Per group and channel, the peak over the speeds.
     pub peaks: Vec<SweepPeak>,
+    /// Per group and expected line, the speed where the waterfall's amplitude at the line peaks.
+    pub orders: Vec<OrderPeak>,
     /// Cases that failed (left out of the curves).
     pub failed: usize,
+}
+
+/// The peak over the speeds of the waterfall's amplitude at one expected line, for one
+/// combination of `--vary` values.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct OrderPeak {
+    /// The `--vary` values (as [`SweepPeak::group`]).
+    pub group: String,
+    /// `1×`, `2×`, `f_VC left`, ...
+    pub label: String,
+    /// The line's frequency per shaft revolution (f / f_s).
+    pub order: f64,
+    /// Speed of the peak (rpm).
+    pub speed_rpm: f64,
+    /// Largest waterfall amplitude within the line's band there (the waterfall channel's unit).
+    pub amplitude: f64,
+}
+
+/// Half-width of the band searched around a line: 2 % of its frequency, at least 1.5 bins.
+const ORDER_BAND: f64 = 0.02;
+
+/// The expected lines as orders of the shaft speed: 1×, 2× and each ball bearing's
+/// varying-compliance order Z (1 − D cos α0/d_m)/2 (free contact angle, as the run report), from
+/// the scene of the sweep's first completed case.
+fn expected_orders(dir: &Path, json: &serde_json::Value) -> Vec<(String, f64)> {
+    let mut out = vec![("1×".to_string(), 1.0), ("2×".to_string(), 2.0)];
+    let first = json.get("cases").and_then(|c| c.as_array()).and_then(|cases| {
+        cases.iter().find(|c| str_of(c, "status") == Some("completed")).and_then(|c| str_of(c, "dir"))
+    });
+    let summary: Option<serde_json::Value> = first
+        .and_then(|d| std::fs::read_to_string(dir.join("cases").join(d).join("summary.json")).ok())
+        .and_then(|t| serde_json::from_str(&t).ok());
+    let info = super::scene::SceneInfo::from_summary(summary.as_ref());
+    let several = info.bearings.len() > 1;
+    for b in &info.bearings {
+        let g = &b.geometry;
+        let order = g.frequencies(1.0, g.free_contact_angle).varying_compliance;
+        out.push((if several { format!("f_VC {}", b.name) } else { "f_VC".to_string() }, order));
+    }
+    out
+}
+
+/// The order-tracking chart: for each group of cases, the waterfall's amplitude within each
+/// expected line's band against speed; and the table of where each peaks.
+fn order_tracking(
+    dir: &Path,
+    json: &serde_json::Value,
+    img_dir: &Path,
+) -> Result<(String, Option<PathBuf>, Vec<OrderPeak>)> {
+    use crate::sweep::files::read_npy;
+    let (shape, w) = read_npy(&dir.join("waterfall.npy"))?;
+    let (_, f) = read_npy(&dir.join("waterfall_frequencies.npy"))?;
+    let (_, speeds) = read_npy(&dir.join("waterfall_speeds.npy"))?;
+    if shape.len() != 2 || shape[1] != f.len() || shape[0] != speeds.len() || f.len() < 2 {
+        bail!("the waterfall files do not match each other");
+    }
+    let cases: Vec<&serde_json::Value> =
+        json.get("cases").and_then(|c| c.as_array()).map(|a| a.iter().collect()).unwrap_or_default();
+    if cases.len() != shape[0] {
+        bail!("waterfall.npy has {} rows for {} cases", shape[0], cases.len());
+    }
+    let keys: Vec<String> = json
+        .get("varies")
+        .and_then(|v| v.as_array())
+        .map(|a| a.iter().filter_map(|v| str_of(v, "key").map(str::to_string)).collect())
+        .unwrap_or_default();
+    let group_of = |c: &serde_json::Value| {
+        let values: Vec<&str> = c
+            .get("values")
+            .and_then(|v| v.as_array())
+            .map(|a| a.iter().filter_map(|x| x.as_str()).collect())
+            .unwrap_or_default();
+        keys.iter().zip(values).map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(", ")
+    };
+    let df = f[1] - f[0];
+    let orders = expected_orders(dir, json);
+    let (unit, name) = json
+        .get("waterfall")
+        .map(|w| (str_of(w, "unit").unwrap_or("").to_string(), str_of(w, "name").unwrap_or("?").to_string()))
+        .unwrap_or_default();
+    // amplitude[group][order] = [(speed, amplitude)]
+    let mut groups: Vec<(String, Vec<Vec<(f64, f64)>>)> = Vec::new();
+    for (i, c) in cases.iter().enumerate() {
+        if str_of(c, "status") != Some("completed") {
+            continue;
+        }
+        let g = group_of(c);
+        let gi = groups.iter().position(|x| x.0 == g).unwrap_or_else(|| {
+            groups.push((g.clone(), vec![Vec::new(); orders.len()]));
+            groups.len() - 1
+        });
+        let row = &w[i * f.len()..(i + 1) * f.len()];
+        let fs = speeds[i] / 60.0;
+        for (k, (_, order)) in orders.iter().enumerate() {
+            let centre = order * fs;
+            let half = (ORDER_BAND * centre).max(1.5 * df);
+            let a = f
+                .iter()
+                .zip(row)
+                .filter(|(x, a)| (*x - centre).abs() <= half && a.is_finite())
+                .map(|(_, a)| *a)
+                .fold(f64::NAN, f64::max);
+            if a.is_finite() {
+                groups[gi].1[k].push((speeds[i], a));
+            }
+        }
+    }
+    let all = groups.iter().flat_map(|g| g.1.iter().flatten().map(|p| &p.1));
+    let (scale, shown) = display_unit(&unit, all);
+    let mut charts = Vec::new();
+    let mut tracked = Vec::new();
+    for (g, per_order) in &groups {
+        let title = if g.is_empty() {
+            format!("{name}: amplitude at the expected lines")
+        } else {
+            format!("{name} at {g}")
+        };
+        let mut chart = Chart::new(&title, "speed (rpm)", &format!("amplitude ({shown})")).log_y(true);
+        for ((label, order), pts) in orders.iter().zip(per_order) {
+            if pts.is_empty() {
+                continue;
+            }
+            chart = chart.line(
+                &format!("{label} ({order:.3}×)"),
+                pts.iter().map(|p| p.0).collect::<Vec<_>>(),
+                pts.iter().map(|p| p.1 * scale).collect::<Vec<_>>(),
+            );
+            let top = pts.iter().max_by(|a, b| a.1.total_cmp(&b.1)).expect("not empty");
+            tracked.push(OrderPeak {
+                group: g.clone(),
+                label: label.clone(),
+                order: *order,
+                speed_rpm: top.0,
+                amplitude: top.1,
+            });
+        }
+        charts.push(chart);
+    }
+    if charts.is_empty() {
+        bail!("no completed case in the waterfall");
+    }
+    let path = img_dir.join("orders.png");
+    save_grid_png(&path, &charts, 1, 1100, 420)?;
+    let mut html = format!(
+        "<figure><img src=\"report/orders.png\" alt=\"order tracking\"><figcaption>Largest amplitude of the waterfall of <code>{}</code> within ±{:.0} % (at least 1.5 bins, {:.2} Hz) of each expected line, against speed: 1×, 2× and each bearing's varying-compliance order Z(1 − D cos α0/d_m)/2 at its free contact angle. A line meeting a natural frequency shows as a peak.</figcaption></figure>\n",
+        esc(&name),
+        ORDER_BAND * 100.0,
+        df
+    );
+    let rows: Vec<Vec<String>> = tracked
+        .iter()
+        .map(|p| {
+            vec![
+                esc(&p.label),
+                format!("{:.4}", p.order),
+                esc(if p.group.is_empty() { "—" } else { &p.group }),
+                format!("{:.0}", p.speed_rpm),
+                format!("{:.1}", p.order * p.speed_rpm / 60.0),
+                format!("{:.4} {}", p.amplitude * scale, esc(&shown)),
+            ]
+        })
+        .collect();
+    html.push_str(&table(
+        &["line", "order", "values", "peak speed (rpm)", "line there (Hz)", "amplitude"],
+        &rows,
+    ));
+    Ok((html, Some(path), tracked))
 }
 
 /// Whether `dir` holds a sweep (its `sweep.json`).
@@ -153,6 +322,7 @@ pub fn write_sweep_report(dir: &Path, out: Option<&Path>) -> Result<SweepReport>
         charts.push(chart);
     }
     let mut images = Vec::new();
+    let mut orders = Vec::new();
     let mut body = String::new();
     let title = str_of(&json, "scene_name").unwrap_or("sweep").to_string();
     let _ = writeln!(
@@ -190,6 +360,21 @@ pub fn write_sweep_report(dir: &Path, out: Option<&Path>) -> Result<SweepReport>
             .collect();
         body.push_str(&table(&["channel", "values", "peak speed (rpm)", "peak amplitude"], &rows));
     }
+    body.push_str("<h2 id=\"orders\">Order tracking: the expected lines against speed</h2>\n");
+    match order_tracking(dir, &json, &img_dir) {
+        Ok((html, image, tracked)) => {
+            body.push_str(&html);
+            images.extend(image);
+            orders = tracked;
+        }
+        Err(e) => {
+            let _ = writeln!(
+                body,
+                "<p class=\"absent\"><strong>Absent</strong>: {}</p>",
+                text(&format!("{e:#}"))
+            );
+        }
+    }
     body.push_str("<h2 id=\"waterfall\">Waterfall</h2>\n");
     if dir.join("waterfall.png").is_file() {
         let rel = if out == dir {
@@ -216,7 +401,7 @@ pub fn write_sweep_report(dir: &Path, out: Option<&Path>) -> Result<SweepReport>
     );
     let html = out.join("report.html");
     std::fs::write(&html, page).with_context(|| format!("cannot write {}", html.display()))?;
-    Ok(SweepReport { html, images, peaks, failed })
+    Ok(SweepReport { html, images, peaks, orders, failed })
 }
 
 /// Splits one CSV line at commas outside double quotes, unquoting quoted fields.

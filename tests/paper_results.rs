@@ -1,0 +1,130 @@
+//! Shortened versions of the paper's results (issue 6) for CI; the full runs are one command
+//! each in VALIDATION.md. Run with `-- --nocapture` for the measured figures.
+//!
+//! - Fig. 10, the Table-1 rig: the first critical of the rotor on its linearised bearings near
+//!   the measured 3280 rpm, and the resonance of the full dynamic model: at 3300 rpm the disk
+//!   whirls several times wider than at 2800 rpm within 0.12 s of the start.
+//! - Fig. 13: the varying-compliance frequency of each Table-2 bearing, Z times its cage's
+//!   rotation frequency in the coupled run, against the paper's f_VC1 and f_VC2.
+
+use raceway::plot::run_data::RunData;
+use raceway_bearing as _;
+use raceway_core::analysis::{Whirl, campbell};
+use raceway_core::scene::LoadedScene;
+use std::path::Path;
+use std::process::Command;
+
+fn scene(name: &str) -> String {
+    format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `raceway run SCENE --out DIR --set ...`, asserting success.
+fn run(name: &str, dir: &Path, set: &[&str]) -> RunData {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_raceway"));
+    cmd.args(["run", &scene(name), "--quiet", "--no-report", "--out"]).arg(dir);
+    for s in set {
+        cmd.args(["--set", s]);
+    }
+    let out = cmd.output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    RunData::open(dir).unwrap()
+}
+
+/// Radius of the forward synchronous (1×) component of the orbit (u_y, u_z) over the samples
+/// after `from`: |mean of (u_y + i u_z) e^(−iΩt)|, Ω the constant shaft speed. Free vibration at
+/// other frequencies (the start transient) averages out over whole revolutions.
+fn synchronous_radius(r: &RunData, node: &str, from: f64, omega: f64) -> f64 {
+    let t = r.time();
+    let y = r.channel(&format!("{node}.u_y")).unwrap().values;
+    let z = r.channel(&format!("{node}.u_z")).unwrap().values;
+    let keep: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= from).collect();
+    let n = keep.len() as f64;
+    let (mut re, mut im) = (0.0, 0.0);
+    for &i in &keep {
+        let (s, c) = (omega * t[i]).sin_cos();
+        // (y + i z)(c − i s)
+        re += y[i] * c + z[i] * s;
+        im += z[i] * c - y[i] * s;
+    }
+    (re / n).hypot(im / n)
+}
+
+/// The rig's first forward critical on its Jones–Harris-linearised bearings lies within 3 % of
+/// the measured 3280 rpm (the paper's simulation: 3300 rpm).
+#[test]
+fn rig_first_critical_on_linearised_bearings() {
+    let loaded = LoadedScene::from_file(Path::new(&scene("paper-table1-rig.toml")), &[]).unwrap();
+    let mut model = loaded.build_for_analysis().unwrap();
+    let speeds: Vec<f64> = (25..=40).map(|k| 100.0 * k as f64).collect();
+    let c = campbell(&mut model, &speeds, 4, &[1.0]).unwrap();
+    let first = c.criticals.iter().find(|k| k.whirl == Whirl::Forward).expect("a forward critical");
+    eprintln!(
+        "measured: rig first forward critical {:.0} rpm ({:.2} Hz)",
+        first.speed_rpm, first.frequency_hz
+    );
+    assert!((first.speed_rpm / 3280.0 - 1.0).abs() < 0.03, "{first:?}");
+}
+
+/// Fig. 10 shortened: the full dynamic rig (9 balls and a cage per bearing) started at its
+/// static equilibrium, 0.3 s at 3300 and at 2800 rpm. Over the last 0.1 s (the start transient
+/// has decayed to e^(−ζω·0.2 s) ≈ 7 %), the synchronous orbit at 3300 rpm is within 25 % of the
+/// 356 µm of the steady sweep in VALIDATION.md, and more than three times that at 2800 rpm
+/// (the sweep: 4.3 times).
+#[test]
+fn rig_resonance_near_3300_rpm() {
+    let dir = tempfile::tempdir().unwrap();
+    let radius = |rpm: f64| {
+        let speed = format!("component.0.speed=\"{rpm} rpm\"");
+        let r = run(
+            "paper-table1-rig.toml",
+            &dir.path().join(format!("{rpm}")),
+            &[
+                &speed,
+                "simulation.duration=\"0.3 s\"",
+                "output.start=\"0.2 s\"",
+                "output.channels=[\"rotor.n4\"]",
+            ],
+        );
+        let omega = rpm * std::f64::consts::PI / 30.0;
+        synchronous_radius(&r, "rotor.n4", 0.2, omega)
+    };
+    let at_resonance = radius(3300.0);
+    let below = radius(2800.0);
+    eprintln!(
+        "measured: rig synchronous orbit radius over 0.2–0.3 s: {:.1} µm at 3300 rpm, {:.1} µm at 2800 rpm",
+        at_resonance * 1e6,
+        below * 1e6
+    );
+    assert!((at_resonance / 356e-6 - 1.0).abs() < 0.25, "{at_resonance}");
+    assert!(at_resonance > 3.0 * below, "{at_resonance} vs {below}");
+}
+
+/// The paper's varying-compliance frequencies (Fig. 13) from the cages of the coupled Table-2
+/// system: Z times the cage's mean rotation frequency over 20 ms is within 1 % of
+/// f_VC1 = 441 Hz for the 12-ball left bearing at 5400 rpm and of f_VC2 = 436 Hz for the
+/// 15-ball right bearing at 4200 rpm. (The lines themselves are small under the 1180 N preload,
+/// every ball loaded: see VALIDATION.md for the spectra.)
+#[test]
+fn table2_cages_give_the_papers_vc_frequencies() {
+    let dir = tempfile::tempdir().unwrap();
+    for (bearing, z, rpm, paper) in [("left", 12.0, 5400.0, 441.0), ("right", 15.0, 4200.0, 436.0)] {
+        let speed = format!("component.0.speed=\"{rpm} rpm\"");
+        let r = run(
+            "paper-table2-asymmetric.toml",
+            &dir.path().join(bearing),
+            &[
+                &speed,
+                "simulation.duration=\"20 ms\"",
+                "output.start=\"2 ms\"",
+                "output.channels=[\"left.land\",\"right.land\"]",
+            ],
+        );
+        let cage = r.channel(&format!("{bearing}.land.cage_speed")).unwrap().values;
+        let f_cage = cage.iter().sum::<f64>() / cage.len() as f64 / (2.0 * std::f64::consts::PI);
+        let f_vc = z * f_cage;
+        eprintln!(
+            "measured: {bearing} at {rpm} rpm: f_VC = {z} × f_cage {f_cage:.3} Hz = {f_vc:.1} Hz (paper {paper} Hz)"
+        );
+        assert!((f_vc / paper - 1.0).abs() < 0.01, "{f_vc} vs {paper}");
+    }
+}
