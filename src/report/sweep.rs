@@ -56,6 +56,9 @@ pub struct OrderPeak {
     pub amplitude: f64,
 }
 
+/// (speed in rpm, amplitude) of one line over the cases of one group.
+type Track = Vec<(f64, f64)>;
+
 /// Half-width of the band searched around a line: 2 % of its frequency, at least 1.5 bins.
 const ORDER_BAND: f64 = 0.02;
 
@@ -119,7 +122,7 @@ fn order_tracking(
         .map(|w| (str_of(w, "unit").unwrap_or("").to_string(), str_of(w, "name").unwrap_or("?").to_string()))
         .unwrap_or_default();
     // amplitude[group][order] = [(speed, amplitude)]
-    let mut groups: Vec<(String, Vec<Vec<(f64, f64)>>)> = Vec::new();
+    let mut groups: Vec<(String, Vec<Track>)> = Vec::new();
     for (i, c) in cases.iter().enumerate() {
         if str_of(c, "status") != Some("completed") {
             continue;
