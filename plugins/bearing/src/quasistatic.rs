@@ -306,6 +306,27 @@ impl JonesHarris {
         let scale_x = (g.outer_conformity - 0.5) * g.ball_diameter;
         let h = 1e-10 * scale_x;
         let mut e = self.eval_ball(*x, a1, a2, w, outer);
+        if e.qi == 0.0 && e.fc > 0.0 {
+            // A ball the inner race does not touch (its ring displaced away from it) rides on the
+            // outer race alone: Q_o sin α_o = G cos α_o and Q_o cos α_o + G sin α_o = F_c with
+            // G = λ_o M_g/D, i.e. sin α_o = G/F_c and Q_o = F_c cos α_o. Newton from elsewhere
+            // crawls along the groove (the tangential stiffness Q_o/r is tiny), so place it
+            // there directly, iterating for the kinematics, which depend on α_o.
+            let lo = if outer { 2.0 } else { 0.0 };
+            for _ in 0..20 {
+                let so = (lo * e.mg / g.ball_diameter / e.fc).clamp(-0.9, 0.9);
+                let co = (1.0 - so * so).sqrt();
+                let qo = e.fc * co;
+                let ro = scale_x + (qo / g.contact_stiffness(false, co)).powf(2.0 / 3.0);
+                let xn = [ro * so, ro * co];
+                let moved = (xn[0] - x[0]).abs().max((xn[1] - x[1]).abs());
+                *x = xn;
+                e = self.eval_ball(*x, a1, a2, w, outer);
+                if e.qi > 0.0 || e.fc <= 0.0 || moved < 1e-15 * scale_x {
+                    break;
+                }
+            }
+        }
         for _ in 0..60 {
             let norm = e.r[0].abs().max(e.r[1].abs());
             let scale = 1e-3 + e.qi + e.qo + e.fc;
@@ -989,6 +1010,29 @@ mod tests {
         let s = jh.solve(&Operating::axial(0.0, 0.0)).unwrap();
         assert!(s.ring_displacement.iter().all(|q| q.abs() < 1e-12), "{:?}", s.ring_displacement);
         assert!(s.balls.iter().all(|b| b.load_inner < 1e-9 && b.load_outer < 1e-9));
+    }
+
+    /// A prescribed ring displacement that lifts the inner race off some balls, at speed (the
+    /// initial state of a lightly preloaded bearing under a heavy radial load): those balls
+    /// ride on the outer race alone, carrying their centrifugal force F_c = m d_m ω_m²/2 there
+    /// (1e-9), the others share the load; at rest the lifted balls carry nothing.
+    #[test]
+    fn balls_lifted_off_the_inner_race_ride_on_the_outer() {
+        let jh = left(JonesHarrisOptions::default());
+        let mut dofs = [RingDof::Displacement(0.0); 5];
+        dofs[0] = RingDof::Displacement(5e-6);
+        dofs[2] = RingDof::Displacement(-60e-6);
+        let w = 3000.0 * PI / 30.0;
+        let s = jh.solve(&Operating { speed: w, dofs }).unwrap();
+        let lifted: Vec<&BallSolution> = s.balls.iter().filter(|b| b.load_inner == 0.0).collect();
+        assert!(!lifted.is_empty() && lifted.len() < s.balls.len(), "{} lifted", lifted.len());
+        let g = &jh.geometry;
+        for b in &lifted {
+            let fc = 0.5 * g.ball_mass * g.pitch_diameter * b.orbital_speed * b.orbital_speed;
+            assert!(fc > 0.0 && ((b.load_outer - fc) / fc).abs() < 1e-6, "{} vs {fc}", b.load_outer);
+        }
+        let at_rest = jh.solve(&Operating { speed: 0.0, dofs }).unwrap();
+        assert!(at_rest.balls.iter().filter(|b| b.load_inner == 0.0).all(|b| b.load_outer == 0.0));
     }
 
     /// notes §4.1 test vector (ehl_pocket_line.py): the left bearing at 1180 N, 5400 rpm (the
