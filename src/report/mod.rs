@@ -1042,6 +1042,9 @@ impl<'a> Report<'a> {
             let (ok, h) = self.figure(&format!("balls_{}", file_stem(b)), &charts, 1, (1100, 380), &caption);
             s.drawn |= ok;
             s.html.push_str(&h);
+            let ball0: Vec<&Channel> =
+                races.iter().flat_map(|(_, a, v)| a.first().into_iter().chain(v.first())).collect();
+            s.html.push_str(&stats_table(&ball0));
         }
         if !missing.is_empty() {
             let why = format!(

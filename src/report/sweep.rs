@@ -59,6 +59,9 @@ pub struct OrderPeak {
 /// (speed in rpm, amplitude) of one line over the cases of one group.
 type Track = Vec<(f64, f64)>;
 
+/// Most channels drawn against speed (one panel each).
+const MAX_CHARTS: usize = 12;
+
 /// Half-width of the band searched around a line: 2 % of its frequency, at least 1.5 bins.
 const ORDER_BAND: f64 = 0.02;
 
@@ -344,6 +347,14 @@ pub fn write_sweep_report(dir: &Path, out: Option<&Path>) -> Result<SweepReport>
     if charts.is_empty() {
         body.push_str("<p class=\"absent\"><strong>Absent</strong>: the sweep measured no channel.</p>\n");
     } else {
+        if charts.len() > MAX_CHARTS {
+            let _ = writeln!(
+                body,
+                "<p class=\"note\">{} channels were measured: the plot shows the first {MAX_CHARTS} (choose them with <code>--channels</code>); the table lists every one.</p>",
+                charts.len()
+            );
+            charts.truncate(MAX_CHARTS);
+        }
         let path = img_dir.join("amplitude.png");
         save_grid_png(&path, &charts, 1, 1100, 420)?;
         images.push(path);
