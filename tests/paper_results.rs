@@ -128,3 +128,70 @@ fn table2_cages_give_the_papers_vc_frequencies() {
         assert!((f_vc / paper - 1.0).abs() < 0.01, "{f_vc} vs {paper}");
     }
 }
+
+/// Fig. 15c shortened: the axial natural frequency of the Table-2 system on its linearised
+/// bearings at 10000 rpm rises with the preload (VALIDATION.md: 284 Hz at 250 N, 442 Hz at
+/// 1180 N; the paper 226 → 540 Hz), and lies between 200 and 600 Hz.
+#[test]
+fn table2_axial_frequency_rises_with_preload() {
+    let axial = |preload: &str| {
+        let o: Vec<_> = ["left", "right"]
+            .iter()
+            .map(|b| {
+                raceway_core::scene::Override::parse(&format!("{b}.dynamics.preload=\"{preload}\"")).unwrap()
+            })
+            .collect();
+        let loaded = LoadedScene::from_file(Path::new(&scene("paper-table2-asymmetric.toml")), &o).unwrap();
+        let mut model = loaded.build_for_analysis().unwrap();
+        let m = raceway_core::analysis::modal(&mut model, 10000.0 * std::f64::consts::PI / 30.0).unwrap();
+        m.modes.iter().find(|x| x.whirl == Whirl::Axial).expect("an axial mode").frequency_hz
+    };
+    let (low, high) = (axial("250 N"), axial("1180 N"));
+    eprintln!("measured: axial natural frequency at 10000 rpm {low:.1} Hz (250 N), {high:.1} Hz (1180 N)");
+    assert!(low > 200.0 && high < 600.0 && high > 1.3 * low, "{low} {high}");
+}
+
+/// Figs. 16–17 shortened: 20 ms of the coupled Table-2 system at 10000 rpm (recorded after
+/// 5 ms) at 250 N and at 1180 N preload. With the larger preload ball 0's inner contact angle
+/// and inner slip speed fluctuate less and the left cage's speed fluctuates less (VALIDATION.md,
+/// over 0.2 s: 11.0° → 4.2°, 2.61 → 0.61 m/s, 0.97 → 0.03 rad/s).
+#[test]
+fn table2_balls_and_cage_steadier_with_preload() {
+    let dir = tempfile::tempdir().unwrap();
+    let spread = |preload: &str| {
+        let p = format!("\"{preload}\"");
+        let l = format!("left.dynamics.preload={p}");
+        let r = format!("right.dynamics.preload={p}");
+        let run = run(
+            "paper-table2-asymmetric.toml",
+            &dir.path().join(preload.replace(' ', "")),
+            &[
+                &l,
+                &r,
+                "component.0.speed=\"10000 rpm\"",
+                "simulation.duration=\"20 ms\"",
+                "output.start=\"5 ms\"",
+                "output.channels=[\"left.inner_race.ball0\",\"left.land\"]",
+            ],
+        );
+        let range = |n: &str| {
+            let v = run.channel(n).unwrap().values;
+            v.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                - v.iter().copied().fold(f64::INFINITY, f64::min)
+        };
+        let w = run.channel("left.land.cage_speed").unwrap().values;
+        let m = w.iter().sum::<f64>() / w.len() as f64;
+        let sd = (w.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / w.len() as f64).sqrt();
+        (
+            range("left.inner_race.ball0.contact_angle").to_degrees(),
+            range("left.inner_race.ball0.slip_speed"),
+            sd,
+        )
+    };
+    let (a_lo, s_lo, w_lo) = spread("250 N");
+    let (a_hi, s_hi, w_hi) = spread("1180 N");
+    eprintln!(
+        "measured: 250 N → 1180 N: inner contact-angle range {a_lo:.2}° → {a_hi:.2}°, inner slip range {s_lo:.3} → {s_hi:.3} m/s, cage speed s.d. {w_lo:.4} → {w_hi:.4} rad/s"
+    );
+    assert!(a_hi < a_lo && s_hi < s_lo && w_hi < w_lo);
+}
