@@ -22,7 +22,8 @@ pub struct SweepArgs {
     #[arg(long)]
     pub speeds: String,
     /// Also vary a scene key over values (a product grid with the speeds), e.g.
-    /// `--vary left.quasistatic.load.axial=250N,590N,1180N`. Repeatable.
+    /// `--vary left.quasistatic.load.axial=250N,590N,1180N`; keys joined by `+` take each value
+    /// together (`--vary left.dynamics.preload+right.dynamics.preload=250N,1180N`). Repeatable.
     #[arg(long = "vary", value_name = "KEY=V1,V2,...")]
     pub vary: Vec<String>,
     /// Override a scene value in every case (see `run --help`). Repeatable.
