@@ -105,11 +105,7 @@ fn order_tracking(
     if cases.len() != shape[0] {
         bail!("waterfall.npy has {} rows for {} cases", shape[0], cases.len());
     }
-    let keys: Vec<String> = json
-        .get("varies")
-        .and_then(|v| v.as_array())
-        .map(|a| a.iter().filter_map(|v| str_of(v, "key").map(str::to_string)).collect())
-        .unwrap_or_default();
+    let keys = vary_keys(json);
     let group_of = |c: &serde_json::Value| {
         let values: Vec<&str> = c
             .get("values")
@@ -221,6 +217,14 @@ pub fn is_sweep(dir: &Path) -> bool {
 /// One completed case: its speed (rpm) and the amplitude of each channel.
 type Row = (f64, Vec<f64>);
 
+/// The `--vary` keys of a sweep, from its sweep.json.
+fn vary_keys(json: &serde_json::Value) -> Vec<String> {
+    json.get("varies")
+        .and_then(|v| v.as_array())
+        .map(|a| a.iter().filter_map(|v| str_of(v, "key").map(str::to_string)).collect())
+        .unwrap_or_default()
+}
+
 fn str_of<'a>(v: &'a serde_json::Value, key: &str) -> Option<&'a str> {
     v.get(key)?.as_str()
 }
@@ -242,11 +246,7 @@ pub fn write_sweep_report(dir: &Path, out: Option<&Path>) -> Result<SweepReport>
     let (Some(speed_col), Some(status_col)) = (col("speed_rpm"), col("status")) else {
         bail!("{} has no `speed_rpm` and `status` columns", csv_path.display());
     };
-    let keys: Vec<String> = json
-        .get("varies")
-        .and_then(|v| v.as_array())
-        .map(|a| a.iter().filter_map(|v| str_of(v, "key").map(str::to_string)).collect())
-        .unwrap_or_default();
+    let keys = vary_keys(&json);
     let channels: Vec<(String, String)> = json
         .get("channels")
         .and_then(|v| v.as_array())
