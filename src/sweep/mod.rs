@@ -241,12 +241,17 @@ pub struct Sweep {
     /// The plan (what `sweep.json` records).
     pub plan: Plan,
     table: toml::Table,
+    /// The scene file's text as read when the sweep was planned: every case runs that, even if
+    /// the file changes while the sweep runs.
+    text: String,
 }
 
 impl Sweep {
     fn load_case(&self, case: &Case) -> Result<LoadedScene> {
         let overrides = case_overrides(&self.plan, &self.table, case)?;
-        LoadedScene::from_file(Path::new(&self.plan.scene), &overrides).map_err(|e| {
+        let path = Path::new(&self.plan.scene);
+        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        LoadedScene::from_str(&self.text, &self.plan.scene, dir, &overrides).map_err(|e| {
             let e = e.to_string().replace(
                 "(set with --set)",
                 "(set by the sweep: --set, --vary, --duration, --settle or the speed)",
@@ -312,8 +317,12 @@ pub fn plan(spec: &SweepSpec) -> Result<Sweep> {
     if let Some(t) = &spec.settle {
         check_time("--settle", t, true)?;
     }
-    let base = LoadedScene::from_file(&spec.scene, &parse_overrides(&spec.sets)?)
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let text = std::fs::read_to_string(&spec.scene)
+        .with_context(|| format!("cannot read the scene file {}", spec.scene.display()))?;
+    let dir = spec.scene.parent().map(Path::to_path_buf).unwrap_or_default();
+    let base =
+        LoadedScene::from_str(&text, &spec.scene.display().to_string(), dir, &parse_overrides(&spec.sets)?)
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
     let speed_keys: Vec<String> = speeds::speed_overrides(&base.table, 0.0)
         .with_context(|| spec.scene.display().to_string())?
         .into_iter()
@@ -335,7 +344,7 @@ pub fn plan(spec: &SweepSpec) -> Result<Sweep> {
         order: ORDER.into(),
         cases,
     };
-    let sweep = Sweep { plan: plan.clone(), table: base.table };
+    let sweep = Sweep { plan: plan.clone(), table: base.table, text };
     let first = sweep.load_case(&plan.cases[0])?;
     for case in &plan.cases[1..] {
         sweep.load_case(case)?;
@@ -370,7 +379,7 @@ pub fn plan(spec: &SweepSpec) -> Result<Sweep> {
         Some(w) => Some(resolve(w, &info, &all_names).context("--waterfall")?),
         None => None,
     };
-    Ok(Sweep { plan, table: sweep.table })
+    Ok(Sweep { plan, table: sweep.table, text: sweep.text })
 }
 
 fn io_err<E: std::fmt::Display>(what: &Path) -> impl Fn(E) -> anyhow::Error + '_ {
