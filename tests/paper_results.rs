@@ -195,3 +195,76 @@ fn table2_balls_and_cage_steadier_with_preload() {
     );
     assert!(a_hi < a_lo && s_hi < s_lo && w_hi < w_lo);
 }
+
+/// Figs. 11–12 shortened: the rig at 6400 rpm (above its first critical), 0.15 s. The disk's
+/// u_z spectrum over 0.05–0.15 s peaks at the 1× line 106.7 Hz (within 1 %). The first-critical
+/// component near 54 Hz is there too, but in our model it is the start transient decaying
+/// (ζ = 0.04), not the sustained line of the paper: VALIDATION.md gives that miss, and this
+/// test does not assert it.
+#[test]
+fn rig_above_its_critical_whirls_at_1x() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = run(
+        "paper-table1-rig.toml",
+        dir.path(),
+        &[
+            "component.0.speed=\"6400 rpm\"",
+            "simulation.duration=\"0.15 s\"",
+            "output.start=\"0.05 s\"",
+            "output.channels=[\"rotor.n4\"]",
+        ],
+    );
+    let t = r.time();
+    let rate = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
+    let u = r.channel("rotor.n4.u_z").unwrap().values;
+    let s = raceway_core::analysis::spectrum::amplitude_spectrum(
+        &u,
+        rate,
+        raceway_core::analysis::Window::Hann,
+        true,
+    )
+    .unwrap();
+    let p = raceway_core::analysis::peaks(&s, 1, 20.0, 1000.0)[0];
+    let low = raceway_core::analysis::peaks(&s, 1, 40.0, 70.0).first().map_or(0.0, |p| p.amplitude);
+    eprintln!(
+        "measured: rig at 6400 rpm: largest line {:.2} Hz, {:.1} µm; largest line in 40–70 Hz (the decaying start transient) {:.2} µm",
+        p.frequency,
+        p.amplitude * 1e6,
+        low * 1e6
+    );
+    assert!((p.frequency / (6400.0 / 60.0) - 1.0).abs() < 0.01, "{p:?}");
+}
+
+/// Fig. 14 shortened: at 4000 rpm the disk's horizontal amplitude over 0.02–0.06 s falls when
+/// the preload of both bearings rises from 250 to 1180 N (the sweep in VALIDATION.md, over
+/// 0.04–0.12 s: 0.295 → 0.085 µm).
+#[test]
+fn table2_horizontal_amplitude_falls_with_preload() {
+    let dir = tempfile::tempdir().unwrap();
+    let amplitude = |preload: &str| {
+        let l = format!("left.dynamics.preload=\"{preload}\"");
+        let r = format!("right.dynamics.preload=\"{preload}\"");
+        let run = run(
+            "paper-table2-asymmetric.toml",
+            &dir.path().join(preload.replace(' ', "")),
+            &[
+                &l,
+                &r,
+                "component.0.speed=\"4000 rpm\"",
+                "simulation.duration=\"60 ms\"",
+                "output.start=\"20 ms\"",
+                "output.channels=[\"rotor.n5.u_y\"]",
+            ],
+        );
+        let v = run.channel("rotor.n5.u_y").unwrap().values;
+        0.5 * (v.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            - v.iter().copied().fold(f64::INFINITY, f64::min))
+    };
+    let (low, high) = (amplitude("250 N"), amplitude("1180 N"));
+    eprintln!(
+        "measured: 4000 rpm horizontal amplitude {:.3} µm (250 N), {:.3} µm (1180 N)",
+        low * 1e6,
+        high * 1e6
+    );
+    assert!(high < low, "{low} {high}");
+}
