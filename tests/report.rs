@@ -229,3 +229,21 @@ fn a_ramp_gets_a_run_up_diagram() {
     let html = std::fs::read_to_string(&s.html).unwrap();
     assert!(html.contains("report/runup.png") && html.contains("Peak orbit radius"));
 }
+
+/// The coupled Table-2 scene (dynamic bearings on the FE rotor): the report marks each bearing's
+/// f_VC and the first bending mode, from a modal analysis of the scene with its bearings
+/// linearised (VALIDATION.md: 462–466 Hz).
+#[test]
+fn coupled_scene_report_marks_the_bending_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    run(
+        "paper-table2-asymmetric.toml",
+        dir.path(),
+        &["simulation.duration=\"2 ms\"", "output.channels=[\"rotor.n5\"]"],
+    );
+    let s = raceway::report::write_report(dir.path()).unwrap();
+    let line = |l: &str| s.lines.iter().find(|x| x.label == l).map(|x| x.frequency_hz);
+    let bending = line("1st bending").expect("the bending line");
+    assert!(bending > 440.0 && bending < 490.0, "{bending}");
+    assert!(line("f_VC left").is_some() && line("f_VC right").is_some(), "{:?}", s.lines);
+}

@@ -205,11 +205,13 @@ const BENDING_SHARE: f64 = 0.05;
 
 /// The lowest bending mode of `body` (or of every flexible body when `None`) at `omega`
 /// (rad/s): the lowest non-axial mode whose lateral shape along the body is not a straight line
-/// (cylindrical and conical rigid-body modes on soft supports are skipped). `Err` says why there
-/// is none: the analysis refuses the scene (free rigid bodies, e.g. the balls of a dynamic
-/// bearing), the rotor is a single node, or no mode bends.
+/// (cylindrical and conical rigid-body modes on soft supports are skipped). The scene is built
+/// for analysis, so dynamic bearings count as their Jones–Harris equivalents. `Err` says why
+/// there is none: the analysis refuses the scene (other free rigid bodies), the rotor is a
+/// single node, or no mode bends.
 pub fn first_bending(loaded: &LoadedScene, omega: f64, body: Option<&str>) -> Result<Bending, String> {
-    let mut model = loaded.build().map_err(|e| format!("the scene does not build: {e}"))?;
+    let mut model =
+        loaded.build_for_analysis().map_err(|e| format!("the scene does not build for analysis: {e}"))?;
     let result = analysis::modal(&mut model, omega)
         .map_err(|e| format!("the modal analysis refuses the scene: {e}"))?;
     let idx: Vec<usize> = (0..result.nodes.len())
