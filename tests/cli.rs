@@ -67,3 +67,31 @@ fn help_explains_the_run_command() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("--set") && text.contains("--duration") && text.contains("channels.npy"), "{text}");
 }
+
+/// `raceway bench` runs the scene for the given time and reports its solver figures as JSON:
+/// the simulated time asked for, speeds consistent with the wall time, and counts that add up
+/// (a DOPRI5 step costs 6 right-hand sides, plus one at the start); nothing is left on disk.
+#[test]
+fn bench_reports_the_solver_figures() {
+    let out = raceway()
+        .args(["bench", &scene("quickstart-jeffcott.toml"), "--duration", "0.1 s", "--json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f = |k: &str| r[k].as_f64().unwrap_or_else(|| panic!("{k} in {r}"));
+    assert!((f("simulated_s") - 0.1).abs() < 1e-12, "{r}");
+    assert!((f("simulated_per_wall") * f("wall_s") / f("simulated_s") - 1.0).abs() < 1e-9);
+    let (steps, rejected, rhs) = (f("steps"), f("rejected"), f("rhs_evaluations"));
+    assert!(steps > 10.0 && rhs >= 6.0 * (steps + rejected), "{r}");
+    assert!((f("mean_step_s") * steps - 0.1).abs() < 1e-9);
+    let text = raceway()
+        .args(["bench", &scene("quickstart-jeffcott.toml"), "--duration", "0.01 s"])
+        .output()
+        .unwrap();
+    let t = String::from_utf8_lossy(&text.stdout);
+    assert!(t.contains("simulated s per wall s") && t.contains("right-hand sides"), "{t}");
+    let bad =
+        raceway().args(["bench", &scene("quickstart-jeffcott.toml"), "--duration", "0 s"]).output().unwrap();
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--duration"));
+}

@@ -2,6 +2,7 @@
 //! `unbalance`, `static`, plus `info` and `plot` (recorded channels of a run).
 
 pub mod analyses;
+pub mod bench;
 pub mod plot;
 pub mod quasistatic;
 pub mod report;
@@ -218,6 +219,11 @@ enum Command {
     /// Join the shard directories of one sweep (`raceway sweep --shard K/N`) into the files a
     /// sweep run at once writes.
     Merge(sweep::MergeArgs),
+    /// Measure how fast a scene runs: simulated seconds per wall second, steps, rejected steps,
+    /// right-hand-side evaluations, wall time per evaluation, peak memory. Nothing is kept.
+    ///
+    ///   raceway bench scenes/paper-table2-asymmetric.toml --duration "10 ms" --set 'component.0.speed="10000 rpm"'
+    Bench(bench::BenchArgs),
     /// Write DIR/report.html: the plots of a run directory (orbit, time traces, spectra with the
     /// expected lines marked, ball angles and slip, cage orbit and speed). `run` writes it itself.
     Report(report::ReportArgs),
@@ -336,6 +342,7 @@ pub fn main() -> ExitCode {
         Command::Sweep(args) => sweep::sweep(&args),
         Command::Merge(args) => sweep::merge(&args),
         Command::Report(args) => report::run(args).map(|_| ExitCode::SUCCESS),
+        Command::Bench(args) => bench::bench(&args).map(|_| ExitCode::SUCCESS),
         Command::Plot { dir, y, orbit, out, from, to } => plot::plot(&plot::PlotArgs {
             dir: &dir,
             y: &y,
