@@ -30,6 +30,15 @@ fn run(name: &str, dir: &Path, set: &[&str]) -> RunData {
     RunData::open(dir).unwrap()
 }
 
+/// The asymmetric Table-2 scene with both bearings preloaded by `preload` ("250 N"), run into a
+/// sub-directory of `dir` named after it, with `set` besides.
+fn run_preloaded(dir: &Path, preload: &str, set: &[&str]) -> RunData {
+    let l = format!("left.dynamics.preload=\"{preload}\"");
+    let r = format!("right.dynamics.preload=\"{preload}\"");
+    let all: Vec<&str> = [l.as_str(), r.as_str()].into_iter().chain(set.iter().copied()).collect();
+    run("paper-table2-asymmetric.toml", &dir.join(preload.replace(' ', "")), &all)
+}
+
 /// Radius of the forward synchronous (1×) component of the orbit (u_y, u_z) over the samples
 /// after `from`: |mean of (u_y + i u_z) e^(−iΩt)|, Ω the constant shaft speed. Free vibration at
 /// other frequencies (the start transient) averages out over whole revolutions.
@@ -159,15 +168,10 @@ fn table2_axial_frequency_rises_with_preload() {
 fn table2_balls_and_cage_steadier_with_preload() {
     let dir = tempfile::tempdir().unwrap();
     let spread = |preload: &str| {
-        let p = format!("\"{preload}\"");
-        let l = format!("left.dynamics.preload={p}");
-        let r = format!("right.dynamics.preload={p}");
-        let run = run(
-            "paper-table2-asymmetric.toml",
-            &dir.path().join(preload.replace(' ', "")),
+        let run = run_preloaded(
+            dir.path(),
+            preload,
             &[
-                &l,
-                &r,
                 "component.0.speed=\"10000 rpm\"",
                 "simulation.duration=\"20 ms\"",
                 "output.start=\"5 ms\"",
@@ -242,14 +246,10 @@ fn rig_above_its_critical_whirls_at_1x() {
 fn table2_horizontal_amplitude_falls_with_preload() {
     let dir = tempfile::tempdir().unwrap();
     let amplitude = |preload: &str| {
-        let l = format!("left.dynamics.preload=\"{preload}\"");
-        let r = format!("right.dynamics.preload=\"{preload}\"");
-        let run = run(
-            "paper-table2-asymmetric.toml",
-            &dir.path().join(preload.replace(' ', "")),
+        let run = run_preloaded(
+            dir.path(),
+            preload,
             &[
-                &l,
-                &r,
                 "component.0.speed=\"4000 rpm\"",
                 "simulation.duration=\"60 ms\"",
                 "output.start=\"20 ms\"",

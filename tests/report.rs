@@ -89,7 +89,11 @@ fn dynamic_bearing_run_gets_every_section() {
     let f_vc = 12.0 * 0.5 * (10_000.0 / 60.0) * (1.0 - gamma);
     assert!((line("f_VC").unwrap() - f_vc).abs() < 1e-9 * f_vc, "{:?}", s.lines);
     assert!(line("1st bending").is_none());
-    assert!(html.contains("no bending line") && html.contains("free rigid bodies"), "the page says why");
+    // built for analysis the balls are the bearing's equivalent; the rigid shaft is one node
+    assert!(
+        html.contains("no bending line") && html.contains("a rigid rotor has no bending modes"),
+        "the page says why"
+    );
     assert!(html.contains("f_VC") && html.contains("BPFI"));
     check_images(&html, dir.path(), &s.images);
     let names: Vec<String> =

@@ -267,6 +267,14 @@ impl Section {
     fn absent(why: impl Into<String>) -> Self {
         Section { drawn: false, html: String::new(), absent: Some(why.into()) }
     }
+
+    /// What the run did not record: a note under the plots drawn, or why nothing was.
+    fn missing(&mut self, why: String) {
+        if self.drawn {
+            let _ = writeln!(self.html, "<p class=\"absent\">{}</p>", text(&why));
+        }
+        self.absent = Some(why);
+    }
 }
 
 struct Report<'a> {
@@ -918,10 +926,7 @@ impl<'a> Report<'a> {
         }
         if !missing.is_empty() {
             let why = format!("the run did not record {}", missing.join(", "));
-            if s.drawn {
-                let _ = writeln!(s.html, "<p class=\"absent\">{}</p>", text(&why));
-            }
-            s.absent = Some(why);
+            s.missing(why);
         }
         s
     }
@@ -1051,10 +1056,7 @@ impl<'a> Report<'a> {
                 "the run did not record the race signals {} (`…ball<j>.contact_angle`, `…slip_speed`)",
                 missing.join("; ")
             );
-            if s.drawn {
-                let _ = writeln!(s.html, "<p class=\"absent\">{}</p>", text(&why));
-            }
-            s.absent = Some(why);
+            s.missing(why);
         }
         s
     }
@@ -1135,10 +1137,7 @@ impl<'a> Report<'a> {
                 "the run did not record the cage-land signals {} (`cage_centre.y`, `cage_centre.z`, `cage_speed`)",
                 missing.join(", ")
             );
-            if s.drawn {
-                let _ = writeln!(s.html, "<p class=\"absent\">{}</p>", text(&why));
-            }
-            s.absent = Some(why);
+            s.missing(why);
         }
         s
     }
