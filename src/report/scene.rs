@@ -299,8 +299,9 @@ mod tests {
         assert_eq!(info.rotor_candidates[0].node, "shaft.n0");
         assert!(info.bearings[0].dynamic);
         assert_eq!(info.bearings[0].geometry.ball_count, 12);
+        // built for analysis the bearing is its Jones–Harris equivalent, and the shaft one node
         let e = first_bending(info.loaded.as_ref().unwrap(), 1000.0, Some("shaft")).unwrap_err();
-        assert!(e.contains("free rigid bodies"), "{e}");
+        assert!(e.contains("1 node(s)") && e.contains("no bending modes"), "{e}");
         let none = SceneInfo::from_summary(None);
         assert!(none.loaded.is_none() && !none.problems.is_empty());
     }
