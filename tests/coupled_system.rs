@@ -99,13 +99,7 @@ fn coupled_run_starts_at_the_static_equilibrium() {
     let weight: f64 = -(0..rotor.nodes.len()).map(|n| g_load[5 * n + 2]).sum::<f64>();
     drop(model);
     // the two passes of `simulation.initial_state = "static_equilibrium"` (core/src/sim.rs)
-    let s = &quasi.structure;
-    let hints: Vec<(String, Vec<f64>)> = s
-        .flex
-        .iter()
-        .zip(&s.layout.flex_offset)
-        .map(|(f, &o)| (f.name.clone(), y_static[o..o + f.dofs()].to_vec()))
-        .collect();
+    let hints = quasi.flex_displacements(&y_static);
     let model = loaded.build_for(raceway_core::model::BuildPurpose::Simulation, &hints).unwrap();
     let mut worst: f64 = 0.0;
     let (mut fz, mut n) = (0.0, 0.0);

@@ -164,14 +164,7 @@ pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError
                     format!("cannot start from the static equilibrium (of the quasi-static model): {e}"),
                 )
             })?;
-            let s = &quasi.structure;
-            let hints: Vec<(String, Vec<f64>)> = s
-                .flex
-                .iter()
-                .zip(&s.layout.flex_offset)
-                .map(|(f, &o)| (f.name.clone(), y[o..o + f.dofs()].to_vec()))
-                .collect();
-            model = scene.build_for(BuildPurpose::Simulation, &hints)?;
+            model = scene.build_for(BuildPurpose::Simulation, &quasi.flex_displacements(&y))?;
             model.initial_state()
         }
         crate::scene::InitialState::StaticEquilibrium => {

@@ -316,6 +316,17 @@ impl Model {
         self.evaluations
     }
 
+    /// Each flexible body's name and its displacements in the state `y`: the hints
+    /// ([`ModelBuilder::hint_flex`]) that start another build of the scene there.
+    pub fn flex_displacements(&self, y: &[f64]) -> Vec<(String, Vec<f64>)> {
+        let s = &self.structure;
+        s.flex
+            .iter()
+            .zip(&s.layout.flex_offset)
+            .map(|(f, &o)| (f.name.clone(), y[o..o + f.dofs()].to_vec()))
+            .collect()
+    }
+
     /// The initial state from every body's initial conditions.
     pub fn initial_state(&self) -> Vec<f64> {
         let s = &self.structure;
