@@ -224,10 +224,14 @@ impl BallBearingComponent {
     /// The Jones–Harris model of this bearing with the scene's options (and, for a dynamic
     /// bearing, its `dynamics.preload_shift`).
     pub fn jones_harris(&self) -> Result<JonesHarris, GeometryError> {
+        self.jones_harris_shifted(self.preload_shift()?)
+    }
+
+    /// [`Self::jones_harris`] with the preload shift (m) already known.
+    fn jones_harris_shifted(&self, shift: f64) -> Result<JonesHarris, GeometryError> {
         let q = &self.quasistatic;
         let options =
             JonesHarrisOptions { control: q.control, centrifugal: q.centrifugal, gyroscopic: q.gyroscopic };
-        let shift = self.preload_shift()?;
         Ok(JonesHarris::new(self.geometry()?, self.thrust_direction.sense(), options)
             .with_preload_shift(shift))
     }
@@ -423,7 +427,9 @@ impl BallBearingComponent {
             Some(q) => Operating { speed: op_speed, dofs: q.map(RingDof::Displacement) },
             None => self.operating(op_speed).map_err(build_error)?,
         };
-        let jh = self.jones_harris().map_err(build_error)?;
+        // `dy` is resolved: a force preload is its shift already (no second static solve)
+        let jh =
+            self.jones_harris_shifted(dy.preload_shift.map_or(0.0, |l| l.value())).map_err(build_error)?;
         let sol = jh.solve(&op).map_err(|e| {
             BuildError::at(
                 "quasistatic",
