@@ -125,31 +125,12 @@ pub fn make_integrator(
     })
 }
 
-/// Run a loaded scene to its end time.
-pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError> {
-    let mut model = scene.build()?;
+/// The model a run integrates and its initial state: the scene's initial state, or the static
+/// equilibrium it asks for (with free bodies, solved on the quasi-static equivalent and the model
+/// rebuilt there). `model` is the scene's simulation build.
+pub fn start(scene: &LoadedScene, model: Model) -> Result<(Model, Vec<f64>), SceneError> {
+    let mut model = model;
     let sim = &scene.scene.simulation;
-    let out = &scene.scene.output;
-    let t_end = opts.duration.unwrap_or(sim.duration.value());
-    if t_end.is_nan() || t_end <= 0.0 {
-        return Err(scene.error("simulation.duration", "the duration must be positive").into());
-    }
-    let channels =
-        select_channels(&model.channels(), &out.channels).map_err(|m| scene.error("output.channels", m))?;
-    let io_err = |dir: &Path| {
-        let dir = dir.display().to_string();
-        move |source| RunError::Io { dir: dir.clone(), source }
-    };
-    let dir = opts.out_dir.clone();
-    let mut recorder = Recorder::create(
-        &dir,
-        channels,
-        out.rate.value(),
-        out.start.map_or(0.0, |t| t.value()),
-        model.state_len(),
-    )
-    .map_err(io_err(&dir))?;
-
     let y0 = match sim.initial_state {
         crate::scene::InitialState::AsGiven => model.initial_state(),
         crate::scene::InitialState::StaticEquilibrium if !model.structure.rigid.is_empty() => {
@@ -181,6 +162,35 @@ pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError
             y?
         }
     };
+    Ok((model, y0))
+}
+
+/// Run a loaded scene to its end time.
+pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError> {
+    let model = scene.build()?;
+    let sim = &scene.scene.simulation;
+    let out = &scene.scene.output;
+    let t_end = opts.duration.unwrap_or(sim.duration.value());
+    if t_end.is_nan() || t_end <= 0.0 {
+        return Err(scene.error("simulation.duration", "the duration must be positive").into());
+    }
+    let channels =
+        select_channels(&model.channels(), &out.channels).map_err(|m| scene.error("output.channels", m))?;
+    let io_err = |dir: &Path| {
+        let dir = dir.display().to_string();
+        move |source| RunError::Io { dir: dir.clone(), source }
+    };
+    let dir = opts.out_dir.clone();
+    let mut recorder = Recorder::create(
+        &dir,
+        channels,
+        out.rate.value(),
+        out.start.map_or(0.0, |t| t.value()),
+        model.state_len(),
+    )
+    .map_err(io_err(&dir))?;
+
+    let (mut model, y0) = start(scene, model)?;
     let started = Instant::now();
     let names = model.structure.layout.names.clone();
     let units = model.structure.layout.units.clone();

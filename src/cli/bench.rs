@@ -1,5 +1,6 @@
 //! `raceway bench SCENE`: how fast a scene runs — simulated time per wall time, right-hand-side
-//! evaluations, steps, rejected steps, wall time per right-hand side, peak memory.
+//! evaluations, steps, rejected steps, wall time per right-hand side (in the run and timed alone),
+//! peak memory.
 
 use super::load_scene;
 use anyhow::{Result, bail};
@@ -7,6 +8,7 @@ use raceway_core::sim::{self, RunOptions};
 use raceway_core::units::Time;
 use serde::Serialize;
 use std::path::PathBuf;
+use std::time::Instant;
 
 /// The arguments of `raceway bench`.
 #[derive(clap::Args, Debug)]
@@ -46,6 +48,12 @@ pub struct BenchResult {
     /// Wall time per right-hand side, the whole run divided by the evaluations (µs): an upper
     /// bound of one evaluation's cost (recording and the start are in it).
     pub wall_per_rhs_us: f64,
+    /// One right-hand side timed alone at the initial state (µs): the median of 5 rounds of
+    /// evaluations lasting about 0.2 s each, after a warm-up.
+    pub rhs_alone_us: f64,
+    /// Where one right-hand side's time goes: each force element's `apply` (µs), then
+    /// "everything else" (the bodies' own terms, the mass solves, assembly).
+    pub rhs_breakdown_us: Vec<(String, f64)>,
     /// Length of the state vector.
     pub state_len: usize,
     /// Peak resident memory of the process (MB), where the OS reports it.
@@ -63,6 +71,38 @@ fn peak_rss_mb() -> Option<f64> {
     // SAFETY: getrusage returned 0, so it wrote the struct.
     let u = unsafe { u.assume_init() };
     (cfg!(target_os = "linux") && u.ru_maxrss > 0).then(|| u.ru_maxrss as f64 / 1024.0)
+}
+
+/// Wall time of one `Model::rhs` at the scene's initial state (µs), the median of 5 rounds, and
+/// its breakdown by force element.
+fn rhs_alone(loaded: &raceway_core::scene::LoadedScene) -> Result<(f64, Vec<(String, f64)>)> {
+    let model = loaded.build().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let (mut model, y0) = sim::start(loaded, model).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut dy = vec![0.0; y0.len()];
+    // calibrate the round length to about 0.2 s
+    let t0 = Instant::now();
+    let mut n = 0u64;
+    while t0.elapsed().as_secs_f64() < 0.05 {
+        model.rhs(0.0, std::hint::black_box(&y0), &mut dy);
+        n += 1;
+    }
+    let per_round = (n * 4).max(1);
+    let mut rounds: Vec<f64> = (0..5)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..per_round {
+                model.rhs(0.0, std::hint::black_box(&y0), &mut dy);
+            }
+            t.elapsed().as_secs_f64() / per_round as f64 * 1e6
+        })
+        .collect();
+    rounds.sort_by(f64::total_cmp);
+    let total = rounds[2];
+    let mut parts: Vec<(String, f64)> =
+        model.time_elements(0.0, &y0, per_round as usize).into_iter().map(|(n, s)| (n, s * 1e6)).collect();
+    let elements: f64 = parts.iter().map(|p| p.1).sum();
+    parts.push(("everything else".into(), (total - elements).max(0.0)));
+    Ok((total, parts))
 }
 
 /// Runs `raceway bench`: the scene is run once (recording into a temporary directory that is
@@ -86,6 +126,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         Ok(s) => s,
         Err(e) => bail!("the run failed: {e}"),
     };
+    let (rhs_alone_us, rhs_breakdown_us) = rhs_alone(&loaded)?;
     let st = &s.solver;
     let r = BenchResult {
         simulated_s: s.t_reached,
@@ -97,6 +138,8 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         rhs_evaluations: st.rhs_evaluations,
         mean_step_s: s.t_reached / st.steps.max(1) as f64,
         wall_per_rhs_us: s.wall_time_s / st.rhs_evaluations.max(1) as f64 * 1e6,
+        rhs_alone_us,
+        rhs_breakdown_us,
         state_len: s.state_len,
         peak_rss_mb: peak_rss_mb(),
     };
@@ -118,6 +161,13 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         "  right-hand sides     {} ({:.2} µs wall each, start and recording included)",
         r.rhs_evaluations, r.wall_per_rhs_us
     );
+    println!(
+        "  one right-hand side  {:.2} µs alone (median of 5 rounds at the initial state)",
+        r.rhs_alone_us
+    );
+    for (name, us) in &r.rhs_breakdown_us {
+        println!("    {name:<28} {us:>8.2} µs  {:>5.1} %", 100.0 * us / r.rhs_alone_us);
+    }
     match r.peak_rss_mb {
         Some(m) => println!("  peak resident memory {m:.1} MB"),
         None => println!("  peak resident memory not reported by this OS"),

@@ -64,6 +64,41 @@ pub struct FlexibleBody {
     /// DOFs held at zero (pinned supports): their rows and columns leave the equations.
     pub fixed: Vec<bool>,
     chol: Option<Cholesky<f64, Dyn>>,
+    profile: Option<Profile>,
+}
+
+/// Where the matrices' non-zeros are, captured by `factor`: finite-element matrices are banded,
+/// so the right-hand side skips the zeros outside each column's span (exactly: the spans come
+/// from the entries themselves, so any matrix works, banded or not).
+#[derive(Clone, Debug)]
+struct Profile {
+    /// For column j, the rows [lo, hi) outside which K, C and G are all zero.
+    columns: Vec<(usize, usize)>,
+    /// The Cholesky factor L of M (column-major) and its transpose (so that both triangular
+    /// solves read contiguous memory).
+    l: DMatrix<f64>,
+    lt: DMatrix<f64>,
+    /// For row i of L, the first non-zero column; for column j, one past the last non-zero row.
+    row_start: Vec<usize>,
+    col_end: Vec<usize>,
+}
+
+impl Profile {
+    fn new(k: &DMatrix<f64>, c: &DMatrix<f64>, g: &DMatrix<f64>, l: DMatrix<f64>) -> Self {
+        let n = k.nrows();
+        let nonzero = |i: usize, j: usize| k[(i, j)] != 0.0 || c[(i, j)] != 0.0 || g[(i, j)] != 0.0;
+        let columns = (0..n)
+            .map(|j| {
+                let lo = (0..n).find(|&i| nonzero(i, j)).unwrap_or(0);
+                let hi = (0..n).rev().find(|&i| nonzero(i, j)).map_or(0, |i| i + 1);
+                (lo, hi.max(lo))
+            })
+            .collect();
+        let row_start = (0..n).map(|i| (0..i).find(|&j| l[(i, j)] != 0.0).unwrap_or(i)).collect();
+        let col_end =
+            (0..n).map(|j| ((j + 1)..n).rev().find(|&i| l[(i, j)] != 0.0).map_or(j + 1, |i| i + 1)).collect();
+        Profile { columns, lt: l.transpose(), l, row_start, col_end }
+    }
 }
 
 impl FlexibleBody {
@@ -119,6 +154,7 @@ impl FlexibleBody {
             v0: DVector::zeros(n),
             fixed: vec![false; n],
             chol: None,
+            profile: None,
         })
     }
 
@@ -170,8 +206,25 @@ impl FlexibleBody {
         let chol = Cholesky::new(m).ok_or_else(|| {
             "mass matrix is not positive definite: every DOF needs mass or inertia (did you give a node no mass, or a tilt no inertia?)".to_string()
         })?;
+        self.profile = Some(Profile::new(&self.stiffness, &self.damping, &self.gyroscopic, chol.l()));
         self.chol = Some(chol);
         Ok(())
+    }
+
+    /// Subtract the internal forces K·q + (C + Ω·G)·q̇ from `out` (the body's own linear terms
+    /// at spin speed Ω, without the spinning inertias of attached bodies). Uses the sparsity
+    /// profile captured by `factor`: call `factor` again after changing K, C or G.
+    pub fn subtract_internal_forces(&self, q: &[f64], v: &[f64], spin: f64, out: &mut [f64]) {
+        let p = self.profile.as_ref().expect("flexible body not factored: build the model with ModelBuilder");
+        let n = self.dofs();
+        let (k, c, g) = (self.stiffness.as_slice(), self.damping.as_slice(), self.gyroscopic.as_slice());
+        for (j, &(lo, hi)) in p.columns.iter().enumerate() {
+            let (qj, vj) = (q[j], v[j]);
+            let (gv, col) = (spin * vj, j * n);
+            for i in lo..hi {
+                out[i] -= k[col + i] * qj + c[col + i] * vj + g[col + i] * gv;
+            }
+        }
     }
 
     /// Solve M·x = b in place (x = 0 on fixed DOFs).
@@ -181,10 +234,31 @@ impl FlexibleBody {
                 b[i] = 0.0;
             }
         }
-        self.chol
+        let p = self
+            .profile
             .as_ref()
-            .expect("flexible body mass matrix not factored: build the model with ModelBuilder")
-            .solve_mut(b);
+            .expect("flexible body mass matrix not factored: build the model with ModelBuilder");
+        let n = self.dofs();
+        let x = b.as_mut_slice();
+        // L y = b (row i of L is column i of Lᵀ), then Lᵀ x = y (column i of L), each over the
+        // profile's non-zeros only
+        let (l, lt) = (p.l.as_slice(), p.lt.as_slice());
+        for i in 0..n {
+            let row = &lt[i * n..i * n + n];
+            let mut sum = x[i];
+            for j in p.row_start[i]..i {
+                sum -= row[j] * x[j];
+            }
+            x[i] = sum / row[i];
+        }
+        for i in (0..n).rev() {
+            let col = &l[i * n..i * n + n];
+            let mut sum = x[i];
+            for k in (i + 1)..p.col_end[i] {
+                sum -= col[k] * x[k];
+            }
+            x[i] = sum / col[i];
+        }
     }
 
     /// Consistent load of a uniform acceleration field g on this body: M·r, where r is the

@@ -58,6 +58,7 @@ impl Kinematics {
         angular_velocity: Vec3::new(0.0, 0.0, 0.0),
     };
     /// Velocity of a material point at `p` (inertial position) moving with the body.
+    #[inline]
     pub fn point_velocity(&self, p: &Vec3) -> Vec3 {
         self.velocity + self.angular_velocity.cross(&(p - self.position))
     }
@@ -395,6 +396,44 @@ impl Model {
         }
     }
 
+    /// Wall time (s) of one `apply` of each force element at (t, y), named as the element (or
+    /// by its position), each the mean of `rounds` calls: where a right-hand side's time goes
+    /// (`raceway bench`). The loads are cleared before each call (the time of that is not counted);
+    /// the state is unchanged.
+    pub fn time_elements(&mut self, t: f64, y: &[f64], rounds: usize) -> Vec<(String, f64)> {
+        self.prepare(t, y);
+        let rounds = rounds.max(1);
+        let ctx = Context {
+            t,
+            structure: &self.structure,
+            y,
+            rigid: &self.ws.rigid_kin,
+            attached: &self.ws.attached_kin,
+            spins: &self.ws.spins,
+        };
+        let loads = &mut self.ws.loads;
+        // the clearing alone, taken off each element's time
+        let start = std::time::Instant::now();
+        for _ in 0..rounds {
+            loads.clear();
+            std::hint::black_box(&*loads);
+        }
+        let clearing = start.elapsed().as_secs_f64() / rounds as f64;
+        self.elements
+            .iter_mut()
+            .enumerate()
+            .map(|(i, e)| {
+                let start = std::time::Instant::now();
+                for _ in 0..rounds {
+                    loads.clear();
+                    e.apply(&ctx, loads);
+                }
+                let name = e.name().map_or_else(|| format!("element {i}"), str::to_string);
+                (name, (start.elapsed().as_secs_f64() / rounds as f64 - clearing).max(0.0))
+            })
+            .collect()
+    }
+
     /// dy/dt at (t, y). Allocates nothing.
     pub fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluations += 1;
@@ -479,15 +518,11 @@ impl Model {
         for (i, fb) in s.flex.iter().enumerate() {
             let o = s.layout.flex_offset[i];
             let n = fb.dofs();
-            let q = nalgebra::DVectorView::from_slice(&y[o..o + n], n);
-            let v = nalgebra::DVectorView::from_slice(&y[o + n..o + 2 * n], n);
+            let (q, v) = (&y[o..o + n], &y[o + n..o + 2 * n]);
             let rhs = &mut ws.flex_rhs[i];
             rhs.copy_from(&ws.loads.flex[i]);
-            rhs.gemv(-1.0, &fb.stiffness, &q, 1.0);
-            rhs.gemv(-1.0, &fb.damping, &v, 1.0);
-            if let Some(sp) = fb.speed {
-                rhs.gemv(-ws.spins[sp].speed, &fb.gyroscopic, &v, 1.0);
-            }
+            let spin = fb.speed.map_or(0.0, |sp| ws.spins[sp].speed);
+            fb.subtract_internal_forces(q, v, spin, rhs.as_mut_slice());
             for si in &fb.spinning {
                 let b = si.node * NODE_DOFS;
                 let h = si.polar * ws.spins[si.speed].speed;

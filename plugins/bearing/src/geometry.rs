@@ -141,9 +141,11 @@ pub(crate) const TABLE_NODES: usize = 33;
 
 /// Value at `cos_alpha` of a quantity tabulated at [`TABLE_NODES`] uniform nodes of cos α in
 /// [0, 1]: 4-point Lagrange interpolation (cubic).
+#[inline]
 pub(crate) fn cos_table_value(t: &[f64; TABLE_NODES], cos_alpha: f64) -> f64 {
     let x = cos_alpha.clamp(0.0, 1.0) * (TABLE_NODES - 1) as f64;
-    let i = (x.floor() as usize).clamp(1, TABLE_NODES - 3);
+    // x ≥ 0, so truncation is the floor (and avoids a libm call)
+    let i = (x as usize).clamp(1, TABLE_NODES - 3);
     let s = x - i as f64;
     // nodes i−1, i, i+1, i+2 (s measured from node i)
     let (p0, p1, p2, p3) = (t[i - 1], t[i], t[i + 1], t[i + 2]);

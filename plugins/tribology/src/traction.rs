@@ -48,6 +48,21 @@ pub trait TractionLaw: Send + Sync + Debug {
     /// Traction-coefficient vector μ⃗ (dimensionless), pointing against `slip_velocity`. The
     /// tangential force on the surface is μ⃗ times the normal load.
     fn coefficient(&self, input: &TractionInput) -> [f64; 2];
+
+    /// The coefficients of several points at once (the strips of one contact): `out[k]` is
+    /// `coefficient(&inputs[k])`. The default loops; a law may override it to share work or to
+    /// let the loop inline (one dynamic call per contact instead of one per strip).
+    fn coefficients(&self, inputs: &[TractionInput], out: &mut [[f64; 2]]) {
+        for (i, o) in inputs.iter().zip(out.iter_mut()) {
+            *o = self.coefficient(i);
+        }
+    }
+
+    /// Whether the law reads `film_thickness` (default true). A law that returns false may be
+    /// handed 0 there: the caller then skips the film computation in its force evaluation.
+    fn uses_film(&self) -> bool {
+        true
+    }
 }
 
 /// Errors in the parameters of a traction law.
@@ -59,8 +74,11 @@ pub enum TractionError {
 }
 
 /// μ⃗ = −μ(w)·v/w with w = max(|v|, v_reg) (the common regularisation of the module docs).
+/// |v| is √(v_x² + v_y²), not `hypot`: several times cheaper, and exact enough for any slip
+/// between 1e-150 and 1e150 m/s (below, the square underflows to 0 and w = v_reg anyway).
+#[inline]
 fn oppose(slip: [f64; 2], v_reg: f64, mu_of_speed: impl Fn(f64) -> f64) -> [f64; 2] {
-    let w = slip[0].hypot(slip[1]).max(v_reg);
+    let w = (slip[0] * slip[0] + slip[1] * slip[1]).sqrt().max(v_reg);
     if w.is_nan() || w <= 0.0 {
         return [0.0, 0.0];
     }
@@ -126,6 +144,7 @@ impl AdoreCurve {
     }
 
     /// μ(x) for x ≥ 0; μ(∞) = D.
+    #[inline]
     pub fn value(&self, x: f64) -> f64 {
         if x.is_infinite() {
             return self.d;
@@ -236,6 +255,15 @@ impl TractionLaw for Adore {
     fn coefficient(&self, input: &TractionInput) -> [f64; 2] {
         oppose(input.slip_velocity, self.params.regularisation_speed.value(), |u| self.curve.value(u))
     }
+    fn coefficients(&self, inputs: &[TractionInput], out: &mut [[f64; 2]]) {
+        let v_reg = self.params.regularisation_speed.value();
+        for (i, o) in inputs.iter().zip(out.iter_mut()) {
+            *o = oppose(i.slip_velocity, v_reg, |u| self.curve.value(u));
+        }
+    }
+    fn uses_film(&self) -> bool {
+        false
+    }
 }
 
 fn default_srr_mu_max() -> f64 {
@@ -338,6 +366,9 @@ impl TractionLaw for AdoreSrr {
             self.curve.value(s)
         })
     }
+    fn uses_film(&self) -> bool {
+        false
+    }
 }
 
 fn default_coulomb_mu() -> f64 {
@@ -376,6 +407,9 @@ impl TractionLaw for Coulomb {
     fn coefficient(&self, input: &TractionInput) -> [f64; 2] {
         oppose(input.slip_velocity, self.regularisation_speed.value(), |_| self.mu)
     }
+    fn uses_film(&self) -> bool {
+        false
+    }
 }
 
 /// No traction at all (scene tag `"none"`): μ⃗ = 0. For frictionless checks (energy
@@ -392,6 +426,9 @@ pub struct Frictionless {}
 impl TractionLaw for Frictionless {
     fn coefficient(&self, _input: &TractionInput) -> [f64; 2] {
         [0.0, 0.0]
+    }
+    fn uses_film(&self) -> bool {
+        false
     }
 }
 

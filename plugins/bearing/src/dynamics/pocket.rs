@@ -153,7 +153,7 @@ impl ForceElement for BallPocketContact {
         let Some(b) = &mut self.bound else { return };
         let ps = &self.bearing.dynamics.pocket;
         let cage = *ctx.rigid(b.bodies.cage);
-        let rq = cage.orientation;
+        let rq = cage.orientation.to_rotation_matrix();
         let axis = rq * Vec3::x();
         let mut cage_force = Vec3::zeros();
         let mut cage_torque = Vec3::zeros();
@@ -170,14 +170,14 @@ impl ForceElement for BallPocketContact {
         // with a film law every ball is a candidate (the film acts at any clearance); with
         // contact only, the broad phase keeps the balls within the roughness of their wall
         self.candidates.clear();
-        b.broad.candidates(ctx, &b.bodies.balls, &rq, &cage.position, &mut self.candidates);
+        b.broad.candidates(ctx, &b.bodies.balls, &cage.orientation, &cage.position, &mut self.candidates);
         for &j in &self.candidates {
             let bi = b.bodies.balls[j];
             let ball = ctx.rigid(bi);
             let c = ball.position;
-            let local = rq.inverse_transform_vector(&(c - cage.position)) - b.centres[j];
+            let local = rq.transpose() * (c - cage.position) - b.centres[j];
             let (dx, dt) = (local.x, local.dot(&b.tangents[j]));
-            let rho = dx.hypot(dt);
+            let rho = (dx * dx + dt * dt).sqrt();
             if rho <= 0.0 {
                 continue;
             }

@@ -15,7 +15,7 @@ use super::{BearingBodies, BearingData, BoundBodies, ContactTable, build_error, 
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
 use raceway_core::model::{BodyRef, BuildError, Context, Loads, Resolver};
-use raceway_tribology::ehl::FilmInput;
+use raceway_tribology::ehl::{FilmInput, FilmThickness};
 use raceway_tribology::traction::TractionInput;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -30,21 +30,51 @@ pub enum Race {
     Outer,
 }
 
-/// State of one ball's contact after an evaluation (for signals).
+/// State of one ball's contact after an evaluation (for signals). The contact angle and the
+/// film are derived when asked for (the signals are written far less often than the forces are
+/// evaluated).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ContactState {
     /// Normal load (N).
     pub load: f64,
     /// Elastic overlap δ (m, negative: clearance).
     pub overlap: f64,
-    /// Contact angle (rad).
-    pub contact_angle: f64,
+    /// (sin α, cos α) of the contact line.
+    sin_cos: (f64, f64),
     /// Slip speed at the contact centre (m/s).
     pub slip_speed: f64,
     /// Spin-to-roll ratio of the ball relative to the ring.
     pub spin_to_roll: f64,
-    /// Central film thickness (m).
-    pub film: f64,
+    /// Elastic part of the load, the film law's load (N).
+    elastic: f64,
+    /// Entrainment speed (m/s).
+    entrainment: f64,
+    /// Slide-to-roll ratio.
+    slide_roll: f64,
+}
+
+impl ContactState {
+    /// Contact angle (rad).
+    pub fn contact_angle(&self) -> f64 {
+        self.sin_cos.0.atan2(self.sin_cos.1)
+    }
+}
+
+/// Central film thickness of a contact from its state (0 without load or entrainment).
+fn film_of(law: &dyn FilmThickness, b: &Bound, st: &ContactState, cos_a: f64) -> f64 {
+    if st.entrainment > 0.0 && st.elastic > 0.0 {
+        law.thickness(&FilmInput {
+            contact: *b.table.nearest(cos_a),
+            load: st.elastic,
+            entrainment_speed: st.entrainment,
+            slide_roll_ratio: st.slide_roll,
+            viscosity: b.viscosity,
+            pressure_viscosity: b.pressure_viscosity,
+        })
+        .central
+    } else {
+        0.0
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -66,6 +96,12 @@ struct Bound {
     pressure_viscosity: f64,
     weights: Vec<f64>,
     xi: Vec<f64>,
+    /// √(1 − ξ²) of each strip (its mean pressure over (π/4) p_max)
+    pressure_shape: Vec<f64>,
+    /// scratch of one contact: the strips' traction inputs, coefficients and (x, z)
+    inputs: Vec<TractionInput>,
+    mu: Vec<[f64; 2]>,
+    xz: Vec<(f64, f64)>,
 }
 
 /// The ball–race contact element of one race (scene tag `ball_race_contact`); the bearing
@@ -165,6 +201,10 @@ impl ForceElement for BallRaceContact {
             ball_mass: g.ball_mass,
             viscosity: g.lubricant.viscosity.value(),
             pressure_viscosity: g.lubricant.pressure_viscosity.value(),
+            pressure_shape: xi.iter().map(|x| (1.0 - x * x).max(0.0).sqrt()).collect(),
+            inputs: vec![TractionInput::default(); xi.len()],
+            mu: vec![[0.0; 2]; xi.len()],
+            xz: vec![(0.0, 0.0); xi.len()],
             weights,
             xi,
         });
@@ -172,19 +212,21 @@ impl ForceElement for BallRaceContact {
     }
 
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
-        let Some(b) = &self.bound else { return };
+        let Some(b) = &mut self.bound else { return };
         let dy = &self.bearing.dynamics;
         let ring_frame = if b.inner { b.bodies.inner } else { b.bodies.outer };
         let ring = ring_frame.kinematics(ctx);
-        let (o, rq) = (ring.position, ring.orientation);
-        let axis = rq * Vec3::x();
+        let o = ring.position;
+        let rm = ring.orientation.to_rotation_matrix();
+        let axis = rm * Vec3::x();
+        let use_film = dy.traction.uses_film();
         let mut ring_force = Vec3::zeros();
         let mut ring_torque = Vec3::zeros();
         for (j, &bi) in b.bodies.balls.iter().enumerate() {
             let ball = ctx.rigid(bi);
             let c = ball.position;
-            let p = rq.inverse_transform_vector(&(c - o));
-            let rho = p.y.hypot(p.z);
+            let p = rm.transpose() * (c - o);
+            let rho = (p.y * p.y + p.z * p.z).sqrt();
             let st = &mut self.state[j];
             *st = ContactState::default();
             if rho <= 0.0 {
@@ -196,20 +238,25 @@ impl ForceElement for BallRaceContact {
             let len = d.norm();
             let delta = len - b.free_distance;
             let radial = d.y * cy + d.z * sz;
-            let alpha = if b.inner { (-b.sense * d.x).atan2(-radial) } else { (b.sense * d.x).atan2(radial) };
+            // sin α and cos α of the contact line (α = atan2(sin, cos) only for the signals)
+            let (sin_a, cos_a) = if b.inner {
+                (-b.sense * d.x / len, -radial / len)
+            } else {
+                (b.sense * d.x / len, radial / len)
+            };
             st.overlap = delta;
-            st.contact_angle = alpha;
-            if delta <= 0.0 || alpha <= 0.0 || alpha >= 0.5 * PI {
+            st.sin_cos = (sin_a, cos_a);
+            // α in (0, π/2): the contact line meets the groove, not the relieved shoulder
+            if delta <= 0.0 || sin_a <= 0.0 || cos_a <= 0.0 {
                 continue;
             }
-            let n = rq * (d / len);
-            let et = rq * Vec3::new(0.0, -sz, cy);
+            let n = rm * (d / len);
+            let et = rm * Vec3::new(0.0, -sz, cy);
             let w = n.cross(&et);
-            let cos_a = alpha.cos();
             let k = b.table.stiffness(cos_a);
             let root = delta.sqrt();
             let elastic = k * delta * root;
-            let groove_in = o + rq * groove;
+            let groove_in = o + rm * groove;
             let rate = (ball.velocity - ring.point_velocity(&groove_in)).dot(&n);
             let damping = 2.0 * dy.damping_ratio * (1.5 * k * root * b.ball_mass).sqrt();
             let load = (elastic + damping * rate).max(0.0);
@@ -221,61 +268,65 @@ impl ForceElement for BallRaceContact {
             let p_max = if a * bb > 0.0 { 1.5 * load / (PI * a * bb) } else { 0.0 };
             // contact-point kinematics: the contact moves with the ball's orbit about the ring axis
             let orbit = (ball.velocity - ring.velocity).dot(&et) / rho;
-            let depth = (b.half_d.powi(2) - a * a).max(0.0).sqrt();
+            let depth = (b.half_d * b.half_d - a * a).max(0.0).sqrt();
             let sqrt_rbar_a = (b.rbar * b.rbar - a * a).max(0.0).sqrt();
-            // the contact centre on the pressure surface (Eq. 5 at x = 0)
-            let r0 = n * (b.rbar - sqrt_rbar_a + depth);
-            let p0 = c + r0;
-            let v_cp = ball.velocity + (axis * orbit).cross(&r0);
-            let vb0 = ball.velocity + ball.angular_velocity.cross(&r0);
-            let vr0 = ring.point_velocity(&p0);
-            let (ub, ur) = ((vb0 - v_cp).dot(&et), (vr0 - v_cp).dot(&et));
-            let entrainment = 0.5 * (ub + ur).abs();
-            let slip0 = vb0 - vr0;
-            st.slip_speed = (slip0 - n * slip0.dot(&n)).norm();
+            let z0 = b.rbar - sqrt_rbar_a + depth;
+            // Slip of a point r = x·w + z·n from the ball centre (Eqs. 6–8): the ball's surface
+            // velocity less the ring's material velocity there, s = s_c + (ω_b − ω_r) × r with
+            // s_c the slip of the ball centre. In the orthonormal contact frame (n, e_t, w = n × e_t)
+            // its in-plane components are closed forms in (x, z):
+            //   s·e_t = s_c·e_t − x (ω_rel·n) + z (ω_rel·w),   s·w = s_c·w − z (ω_rel·e_t).
+            let s_c = ball.velocity - ring.point_velocity(&c);
             let w_rel = ball.angular_velocity - ring.angular_velocity;
-            let spin = w_rel.dot(&n);
+            let (sc_t, sc_w) = (s_c.dot(&et), s_c.dot(&w));
+            let (spin, wr_w, wr_t) = (w_rel.dot(&n), w_rel.dot(&w), w_rel.dot(&et));
+            // entrainment: surface speeds relative to the moving contact point, at the centre
+            let r0 = n * z0;
+            let ub = z0 * (ball.angular_velocity - axis * orbit).dot(&w);
+            let v_cp = ball.velocity + (axis * orbit).cross(&r0);
+            let ur = (ring.point_velocity(&(c + r0)) - v_cp).dot(&et);
+            let entrainment = 0.5 * (ub + ur).abs();
+            let (slip_t0, slip_w0) = (sc_t + z0 * wr_w, sc_w - z0 * wr_t);
+            st.slip_speed = (slip_t0 * slip_t0 + slip_w0 * slip_w0).sqrt();
             let roll = (w_rel - n * spin).norm();
             st.spin_to_roll = if roll > 0.0 { spin / roll } else { 0.0 };
-            let film = if entrainment > 0.0 {
-                dy.film
-                    .thickness(&FilmInput {
-                        contact: *b.table.nearest(cos_a),
-                        load: elastic,
-                        entrainment_speed: entrainment,
-                        slide_roll_ratio: (ub - ur).abs() / entrainment,
-                        viscosity: b.viscosity,
-                        pressure_viscosity: b.pressure_viscosity,
-                    })
-                    .central
-            } else {
-                0.0
-            };
-            st.film = film;
-            let mut force = Vec3::zeros();
-            let mut torque = Vec3::zeros();
-            for (&wk, &xk) in b.weights.iter().zip(&b.xi) {
-                let x = xk * a;
+            st.elastic = elastic;
+            st.entrainment = entrainment;
+            st.slide_roll = if entrainment > 0.0 { (ub - ur).abs() / entrainment } else { 0.0 };
+            let film = if use_film { film_of(dy.film.as_ref(), b, st, cos_a) } else { 0.0 };
+            for (k, input) in b.inputs.iter_mut().enumerate() {
+                let x = b.xi[k] * a;
                 let z = (b.rbar * b.rbar - x * x).max(0.0).sqrt() - sqrt_rbar_a + depth;
-                let r = w * x + n * z;
-                let point = c + r;
-                let vb = ball.velocity + ball.angular_velocity.cross(&r);
-                let vr = ring.point_velocity(&point);
-                let s = vb - vr;
-                let mu = dy.traction.coefficient(&TractionInput {
-                    slip_velocity: [s.dot(&et), s.dot(&w)],
+                b.xz[k] = (x, z);
+                *input = TractionInput {
+                    slip_velocity: [sc_t - x * spin + z * wr_w, sc_w - z * wr_t],
                     entrainment_speed: entrainment,
-                    pressure: 0.25 * PI * p_max * (1.0 - xk * xk).max(0.0).sqrt(),
+                    pressure: 0.25 * PI * p_max * b.pressure_shape[k],
                     film_thickness: film,
-                });
-                let q = load * wk;
-                let f = (et * mu[0] + w * mu[1] - n) * q;
-                force += f;
-                torque += r.cross(&f);
-                ring_torque -= (point - o).cross(&f);
+                };
             }
+            dy.traction.coefficients(&b.inputs, &mut b.mu);
+            // f_k = q_k (μ_t e_t + μ_w w − n); Σ r_k × f_k from the frame's cross products
+            // (w × e_t = −n, w × n = e_t, n × e_t = w, n × w = −e_t)
+            let (mut s_t, mut s_w, mut s_q) = (0.0, 0.0, 0.0);
+            let (mut m_n, mut m_t, mut m_w) = (0.0, 0.0, 0.0);
+            for k in 0..b.mu.len() {
+                let q = load * b.weights[k];
+                let (x, z) = b.xz[k];
+                let [mt, mw] = b.mu[k];
+                s_t += q * mt;
+                s_w += q * mw;
+                s_q += q;
+                m_n -= q * x * mt;
+                m_t -= q * (x + z * mw);
+                m_w += q * z * mt;
+            }
+            let force = et * s_t + w * s_w - n * s_q;
+            let torque = n * m_n + et * m_t + w * m_w;
             loads.add(BodyRef::Rigid(bi), force, torque);
             ring_force -= force;
+            // the strips' loads on the ring about its centre: −Σ (c + r_k − o) × f_k
+            ring_torque -= (c - o).cross(&force) + torque;
         }
         loads.add(ring_frame.body, ring_force, ring_torque);
         self.ring_load =
@@ -328,12 +379,16 @@ impl ForceElement for BallRaceContact {
     fn write_signals(&self, out: &mut [f64]) {
         let z = self.state.len();
         for (j, s) in self.state.iter().enumerate() {
+            let film = match &self.bound {
+                Some(b) if s.load > 0.0 => film_of(self.bearing.dynamics.film.as_ref(), b, s, s.sin_cos.1),
+                _ => 0.0,
+            };
             out[5 * j..5 * j + 5].copy_from_slice(&[
                 s.load,
-                s.contact_angle,
+                s.contact_angle(),
                 s.slip_speed,
                 s.spin_to_roll,
-                s.film,
+                film,
             ]);
         }
         out[5 * z..5 * z + 6].copy_from_slice(&self.ring_load);
