@@ -14,6 +14,14 @@
 //! - A printed line (not a criterion bench, it takes seconds): simulated ms per wall second of
 //!   that scene, integrating its first 1 ms with its own integrator settings.
 //!
+//! - `laws/*`: one call of each default tribology law as the dynamic bearing makes it: ADORE
+//!   traction for the 9 strips of a contact (`coefficients`), the Hamrock–Dowson film of a
+//!   contact, the Brewe–Hamrock pocket film, the short-bearing land film.
+//! - `coupled/rhs_table2_asymmetric`: one `Model::rhs` of `scenes/paper-table2-asymmetric.toml`
+//!   (27 balls, 2 cages, the 11-node rotor, 9 strips) at its static-equilibrium start at 5400 and
+//!   at 10000 rpm (issue 7: 25 µs or less). `raceway bench SCENE` prints the same figure with its
+//!   breakdown by element.
+//!
 //! Run `cargo bench --bench bearing` (add `-- --quick` for a short run, and a name filter such as
 //! `broad_phase` to run a part).
 
@@ -24,10 +32,16 @@ use raceway_bearing::geometry::{BearingGeometry, GeometrySpec};
 use raceway_bearing::{JonesHarris, JonesHarrisOptions, Operating, SpringModel};
 use raceway_core::math::{Quat, Vec3};
 use raceway_core::model::Model;
+use raceway_core::scene::Override;
 use raceway_core::scene::{InitialState, LoadedScene};
-use raceway_core::sim::make_integrator;
+use raceway_core::sim::{self, make_integrator};
 use raceway_core::units::{Angle, Length};
+use raceway_tribology::ehl::{FilmInput, FilmThickness, HamrockDowson};
 use raceway_tribology::hertz::HertzMethod;
+use raceway_tribology::hydro::{
+    BreweHamrock, LandHydrodynamics, LandInput, PocketHydrodynamics, PocketInput, ShortBearingPiFilm,
+};
+use raceway_tribology::traction::{Adore, AdoreParams, TractionInput, TractionLaw};
 use std::f64::consts::PI;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -182,10 +196,88 @@ fn dynamic_bearing(c: &mut Criterion) {
     );
 }
 
+fn laws(c: &mut Criterion) {
+    let mut g = c.benchmark_group("laws");
+    let adore = Adore::new(AdoreParams::default()).unwrap();
+    // the 9 strips of an inner contact at 10000 rpm: slips through zero across the ellipse
+    let inputs: Vec<TractionInput> = (0..9)
+        .map(|k| TractionInput {
+            slip_velocity: [-0.4 + 0.1 * k as f64, 0.05 - 0.01 * k as f64],
+            entrainment_speed: 17.0,
+            pressure: 1.2e9,
+            film_thickness: 0.0,
+        })
+        .collect();
+    let mut mu = vec![[0.0; 2]; 9];
+    g.throughput(Throughput::Elements(9));
+    g.bench_function("adore_9_strips", |b| {
+        b.iter(|| {
+            adore.coefficients(black_box(&inputs), &mut mu);
+            black_box(&mu);
+        })
+    });
+    g.throughput(Throughput::Elements(1));
+    let contact = right_bearing().contact(true, 15f64.to_radians().cos()).unwrap();
+    let film = FilmInput {
+        contact,
+        load: 400.0,
+        entrainment_speed: 17.0,
+        slide_roll_ratio: 0.01,
+        viscosity: 0.0125,
+        pressure_viscosity: 1.28e-8,
+    };
+    let hd = HamrockDowson::default();
+    g.bench_function("hamrock_dowson_film", |b| b.iter(|| hd.thickness(black_box(&film))));
+    let pocket = PocketInput {
+        rx: 6.2e-3,
+        ry: 1.2,
+        viscosity: 0.0125,
+        film_thickness: 20e-6,
+        entrainment_speed: 3.0,
+        film_rate: -1e-3,
+    };
+    let bh = BreweHamrock::default();
+    g.bench_function("brewe_hamrock_pocket", |b| b.iter(|| bh.force(black_box(&pocket))));
+    let land = LandInput {
+        radius: 36e-3,
+        width: 17e-3,
+        clearance: 0.2e-3,
+        viscosity: 0.0125,
+        eccentricity_ratio: 0.4,
+        eccentricity_rate: 1.0,
+        whirl_speed: 300.0,
+        journal_speed: 430.0,
+        bearing_speed: 0.0,
+    };
+    let sb = ShortBearingPiFilm { max_eccentricity_ratio: 0.995 };
+    g.bench_function("short_bearing_land", |b| b.iter(|| sb.force(black_box(&land))));
+    g.finish();
+}
+
+fn coupled(c: &mut Criterion) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/paper-table2-asymmetric.toml");
+    let mut g = c.benchmark_group("coupled");
+    for rpm in [5400, 10000] {
+        let set = Override::parse(&format!("component.0.speed=\"{rpm} rpm\"")).unwrap();
+        let scene =
+            LoadedScene::from_file(std::path::Path::new(path), &[set]).unwrap_or_else(|e| panic!("{e}"));
+        let model = scene.build().unwrap_or_else(|e| panic!("{e}"));
+        let (mut model, y0) = sim::start(&scene, model).unwrap_or_else(|e| panic!("{e}"));
+        let mut dy = vec![0.0; y0.len()];
+        g.bench_function(BenchmarkId::new("rhs_table2_asymmetric", format!("{rpm}rpm")), |b| {
+            b.iter(|| {
+                model.rhs(black_box(0.0), black_box(&y0), &mut dy);
+                black_box(&dy);
+            })
+        });
+    }
+    g.finish();
+}
+
 criterion_group!(benches, bearing);
 criterion_group! {
     name = dynamic;
     config = Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
-    targets = broad_phase, dynamic_bearing
+    targets = broad_phase, dynamic_bearing, laws, coupled
 }
 criterion_main!(benches, dynamic);

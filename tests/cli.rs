@@ -70,7 +70,8 @@ fn help_explains_the_run_command() {
 
 /// `raceway bench` runs the scene for the given time and reports its solver figures as JSON:
 /// the simulated time asked for, speeds consistent with the wall time, and counts that add up
-/// (a DOPRI5 step costs 6 right-hand sides, plus one at the start); nothing is left on disk.
+/// (a DOPRI5 step costs 6 right-hand sides, plus one at the start), one right-hand side timed
+/// alone with its breakdown by element; nothing is left on disk.
 #[test]
 fn bench_reports_the_solver_figures() {
     let out = raceway()
@@ -85,6 +86,16 @@ fn bench_reports_the_solver_figures() {
     let (steps, rejected, rhs) = (f("steps"), f("rejected"), f("rhs_evaluations"));
     assert!(steps > 10.0 && rhs >= 6.0 * (steps + rejected), "{r}");
     assert!((f("mean_step_s") * steps - 0.1).abs() < 1e-9);
+    // one right-hand side alone, and its breakdown: every element by name, then the rest,
+    // adding up to the whole
+    let alone = f("rhs_alone_us");
+    assert!(alone > 0.0, "{r}");
+    let parts = r["rhs_breakdown_us"].as_array().unwrap();
+    let names: Vec<&str> = parts.iter().map(|p| p[0].as_str().unwrap()).collect();
+    assert_eq!(names.last(), Some(&"everything else"), "{r}");
+    assert!(names.len() >= 2, "{r}");
+    let sum: f64 = parts.iter().map(|p| p[1].as_f64().unwrap()).sum();
+    assert!(sum >= 0.99 * alone, "the breakdown {sum} µs should cover the {alone} µs: {r}");
     let text = raceway()
         .args(["bench", &scene("quickstart-jeffcott.toml"), "--duration", "0.01 s"])
         .output()
