@@ -107,11 +107,19 @@ const QUICK: [&str; 6] = ["--speeds", SPEEDS, "--duration", "0.3 s", "--settle",
 fn quickstart_sweep_finds_the_unbalance_line_at_the_running_speed() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sweep");
-    let stderr = ok(&sweep(&quickstart(), &out, &QUICK));
+    let stderr = ok(&sweep(&quickstart(), &out, &[&QUICK[..], &["-j", "1"]].concat()));
     assert!(stderr.contains("sweep of 5 cases (5 speeds)"), "{stderr}");
     let (header, rows) = csv(&out);
     assert_eq!(rows.len(), 5);
     assert_eq!(&header[..4], ["case", "label", "speed_rpm", "status"]);
+    // one worker: the cases run fastest speed first (the costliest first), yet sweep.csv keeps
+    // the grid's order
+    let order: Vec<&str> = stderr
+        .lines()
+        .filter_map(|l| l.split("] case ").nth(1))
+        .filter_map(|rest| rest.split_whitespace().next())
+        .collect();
+    assert_eq!(order, ["4", "3", "2", "1", "0"], "{stderr}");
     assert_eq!(header.len(), 4 + 5 * 9, "5 channels × (mean, amplitude, rms, 3 peaks × 2)");
     let speeds = column(&header, &rows, "speed_rpm");
     assert_eq!(speeds, [6000.0, 6750.0, 7500.0, 8250.0, 9000.0]);

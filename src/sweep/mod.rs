@@ -506,25 +506,39 @@ pub fn run(sweep: &Sweep, config: &RunConfig) -> Result<Outcome> {
         .build()
         .map_err(|e| anyhow::anyhow!("cannot start {jobs} worker threads: {e}"))?;
     let (abort, done, total) = (AtomicBool::new(false), AtomicUsize::new(0), selected.len());
-    let results: Vec<Option<Result<CaseOutcome>>> = pool.install(|| {
-        selected
-            .par_iter()
-            .map(|case| {
-                if abort.load(Ordering::Relaxed) {
-                    return None;
-                }
-                let r = run_case(sweep, case, &cases_dir, config.report);
-                match &r {
-                    Ok(outcome) => {
-                        let done = done.fetch_add(1, Ordering::Relaxed) + 1;
-                        (config.report)(Event::Finished { case, outcome, done, total });
+    // The workers take the cases from one queue, the fastest speeds first: the cost of a case
+    // grows with its speed (more steps per simulated second), and starting the long ones first
+    // keeps a short one, not a long one, for the end, when the other workers are idle. Each
+    // case's result goes to its own slot, so the order of the files does not depend on it.
+    let mut queue: Vec<usize> = (0..selected.len()).collect();
+    queue.sort_by(|&a, &b| selected[b].speed_rpm.total_cmp(&selected[a].speed_rpm).then(a.cmp(&b)));
+    let next = AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<Result<CaseOutcome>>>> =
+        (0..selected.len()).map(|_| std::sync::Mutex::new(None)).collect();
+    pool.scope(|scope| {
+        for _ in 0..jobs.min(selected.len()) {
+            scope.spawn(|_| {
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    if k >= queue.len() || abort.load(Ordering::Relaxed) {
+                        break;
                     }
-                    Err(_) => abort.store(true, Ordering::Relaxed),
+                    let case = selected[queue[k]];
+                    let r = run_case(sweep, case, &cases_dir, config.report);
+                    match &r {
+                        Ok(outcome) => {
+                            let done = done.fetch_add(1, Ordering::Relaxed) + 1;
+                            (config.report)(Event::Finished { case, outcome, done, total });
+                        }
+                        Err(_) => abort.store(true, Ordering::Relaxed),
+                    }
+                    *slots[queue[k]].lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
                 }
-                Some(r)
-            })
-            .collect()
+            });
+        }
     });
+    let results: Vec<Option<Result<CaseOutcome>>> =
+        slots.into_iter().map(|m| m.into_inner().unwrap_or_else(|e| e.into_inner())).collect();
     // the first error by index, whatever finished first
     let mut failed = Vec::new();
     for (case, r) in selected.iter().zip(results) {

@@ -402,8 +402,9 @@ impl BearingBodies {
     }
 }
 
-/// Hertz data of one race tabulated in cos α: K, and the semi-axes per Q^(1/3), and the point
-/// contacts for the film law.
+/// Hertz data of one race tabulated in cos α: K, and the semi-axes per √δ (with Q = K δ^1.5,
+/// a = a₁ Q^(1/3) = a₁ K^(1/3) √δ: no cube root in the right-hand side), and the point contacts
+/// for the film law.
 #[derive(Clone, Debug)]
 pub(crate) struct ContactTable {
     stiffness: [f64; TABLE_NODES],
@@ -424,9 +425,10 @@ impl ContactTable {
             let c = n as f64 / (TABLE_NODES - 1) as f64;
             let pc = g.contact(inner, c).map_err(|e| BuildError::at("geometry", e.to_string()))?;
             let (a, b) = pc.semi_axes(1.0);
+            let k3 = pc.stiffness.cbrt();
             t.stiffness[n] = pc.stiffness;
-            t.a_coef[n] = a;
-            t.b_coef[n] = b;
+            t.a_coef[n] = a * k3;
+            t.b_coef[n] = b * k3;
             t.contacts.push(pc);
         }
         Ok(t)
@@ -435,10 +437,10 @@ impl ContactTable {
     pub fn stiffness(&self, cos_alpha: f64) -> f64 {
         crate::geometry::cos_table_value(&self.stiffness, cos_alpha)
     }
-    /// Semi-axes (a, b) at load q.
+    /// Semi-axes (a, b) of the contact under the elastic load of an overlap δ, given √δ.
     #[inline]
-    pub fn semi_axes(&self, cos_alpha: f64, q: f64) -> (f64, f64) {
-        let r = q.max(0.0).cbrt();
+    pub fn semi_axes(&self, cos_alpha: f64, root_overlap: f64) -> (f64, f64) {
+        let r = root_overlap.max(0.0);
         (
             crate::geometry::cos_table_value(&self.a_coef, cos_alpha) * r,
             crate::geometry::cos_table_value(&self.b_coef, cos_alpha) * r,

@@ -264,7 +264,7 @@ impl ForceElement for BallRaceContact {
             if load <= 0.0 {
                 continue;
             }
-            let (a, bb) = b.table.semi_axes(cos_a, elastic);
+            let (a, bb) = b.table.semi_axes(cos_a, root);
             let p_max = if a * bb > 0.0 { 1.5 * load / (PI * a * bb) } else { 0.0 };
             // contact-point kinematics: the contact moves with the ball's orbit about the ring axis
             let orbit = (ball.velocity - ring.velocity).dot(&et) / rho;
