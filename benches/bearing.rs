@@ -19,8 +19,9 @@
 //!   contact, the Brewe–Hamrock pocket film, the short-bearing land film.
 //! - `coupled/rhs_table2_asymmetric`: one `Model::rhs` of `scenes/paper-table2-asymmetric.toml`
 //!   (27 balls, 2 cages, the 11-node rotor, 9 strips) at its static-equilibrium start at 5400 and
-//!   at 10000 rpm (issue 7: 25 µs or less). `raceway bench SCENE` prints the same figure with its
-//!   breakdown by element.
+//!   at 10000 rpm (issue 7: 25 µs or less), and `coupled/element_10000rpm/<name>` each bearing
+//!   element of it alone (`Model::time_element`: one `apply`, the bodies' kinematics prepared
+//!   once). `raceway bench SCENE` prints the same figures.
 //!
 //! Run `cargo bench --bench bearing` (add `-- --quick` for a short run, and a name filter such as
 //! `broad_phase` to run a part).
@@ -270,6 +271,25 @@ fn coupled(c: &mut Criterion) {
                 black_box(&dy);
             })
         });
+        // each bearing element of the scene alone (the bodies' kinematics prepared once)
+        if rpm == 10000 {
+            let names: Vec<(usize, String)> = model
+                .time_elements(0.0, &y0, 1)
+                .into_iter()
+                .enumerate()
+                .filter(|(_, (n, _))| n.starts_with("left.") || n.starts_with("right."))
+                .map(|(i, (n, _))| (i, n))
+                .collect();
+            for (i, name) in names {
+                g.bench_function(BenchmarkId::new("element_10000rpm", &name), |b| {
+                    b.iter_custom(|iters| {
+                        Duration::from_secs_f64(
+                            model.time_element(i, 0.0, &y0, iters as usize) * iters as f64,
+                        )
+                    })
+                });
+            }
+        }
     }
     g.finish();
 }

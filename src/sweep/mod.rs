@@ -511,7 +511,9 @@ pub fn run(sweep: &Sweep, config: &RunConfig) -> Result<Outcome> {
     // keeps a short one, not a long one, for the end, when the other workers are idle. Each
     // case's result goes to its own slot, so the order of the files does not depend on it.
     let mut queue: Vec<usize> = (0..selected.len()).collect();
-    queue.sort_by(|&a, &b| selected[b].speed_rpm.total_cmp(&selected[a].speed_rpm).then(a.cmp(&b)));
+    queue.sort_by(|&a, &b| {
+        selected[b].speed_rpm.abs().total_cmp(&selected[a].speed_rpm.abs()).then(a.cmp(&b))
+    });
     let next = AtomicUsize::new(0);
     let slots: Vec<std::sync::Mutex<Option<Result<CaseOutcome>>>> =
         (0..selected.len()).map(|_| std::sync::Mutex::new(None)).collect();

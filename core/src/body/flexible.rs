@@ -10,7 +10,7 @@
 
 use crate::joint::SpeedRef;
 use crate::math::{DMatrix, DVector, Vec3};
-use nalgebra::{Cholesky, Dyn};
+use nalgebra::Cholesky;
 
 /// DOF per node: u_x, u_y, u_z, θ_y, θ_z.
 pub const NODE_DOFS: usize = 5;
@@ -63,7 +63,6 @@ pub struct FlexibleBody {
     pub v0: DVector<f64>,
     /// DOFs held at zero (pinned supports): their rows and columns leave the equations.
     pub fixed: Vec<bool>,
-    chol: Option<Cholesky<f64, Dyn>>,
     profile: Option<Profile>,
 }
 
@@ -153,7 +152,6 @@ impl FlexibleBody {
             q0: DVector::zeros(n),
             v0: DVector::zeros(n),
             fixed: vec![false; n],
-            chol: None,
             profile: None,
         })
     }
@@ -207,7 +205,6 @@ impl FlexibleBody {
             "mass matrix is not positive definite: every DOF needs mass or inertia (did you give a node no mass, or a tilt no inertia?)".to_string()
         })?;
         self.profile = Some(Profile::new(&self.stiffness, &self.damping, &self.gyroscopic, chol.l()));
-        self.chol = Some(chol);
         Ok(())
     }
 

@@ -397,10 +397,21 @@ impl Model {
     }
 
     /// Wall time (s) of one `apply` of each force element at (t, y), named as the element (or
-    /// by its position), each the mean of `rounds` calls: where a right-hand side's time goes
-    /// (`raceway bench`). The loads are cleared before each call (the time of that is not counted);
-    /// the state is unchanged.
+    /// by its position), each the mean of `rounds` calls ([`Model::time_element`]): where a
+    /// right-hand side's time goes (`raceway bench`).
     pub fn time_elements(&mut self, t: f64, y: &[f64], rounds: usize) -> Vec<(String, f64)> {
+        (0..self.elements.len())
+            .map(|i| {
+                let name = self.elements[i].name().map_or_else(|| format!("element {i}"), str::to_string);
+                (name, self.time_element(i, t, y, rounds))
+            })
+            .collect()
+    }
+
+    /// Wall time (s) of one `apply` of force element `i` at (t, y), the mean of `rounds` calls.
+    /// The loads are cleared before each call (the time of that is not counted); the state is
+    /// unchanged. Panics if there is no element `i`.
+    pub fn time_element(&mut self, i: usize, t: f64, y: &[f64], rounds: usize) -> f64 {
         self.prepare(t, y);
         let rounds = rounds.max(1);
         let ctx = Context {
@@ -412,26 +423,20 @@ impl Model {
             spins: &self.ws.spins,
         };
         let loads = &mut self.ws.loads;
-        // the clearing alone, taken off each element's time
+        // the clearing alone, taken off the element's time
         let start = std::time::Instant::now();
         for _ in 0..rounds {
             loads.clear();
             std::hint::black_box(&*loads);
         }
         let clearing = start.elapsed().as_secs_f64() / rounds as f64;
-        self.elements
-            .iter_mut()
-            .enumerate()
-            .map(|(i, e)| {
-                let start = std::time::Instant::now();
-                for _ in 0..rounds {
-                    loads.clear();
-                    e.apply(&ctx, loads);
-                }
-                let name = e.name().map_or_else(|| format!("element {i}"), str::to_string);
-                (name, (start.elapsed().as_secs_f64() / rounds as f64 - clearing).max(0.0))
-            })
-            .collect()
+        let e = &mut self.elements[i];
+        let start = std::time::Instant::now();
+        for _ in 0..rounds {
+            loads.clear();
+            e.apply(&ctx, loads);
+        }
+        (start.elapsed().as_secs_f64() / rounds as f64 - clearing).max(0.0)
     }
 
     /// dy/dt at (t, y). Allocates nothing.

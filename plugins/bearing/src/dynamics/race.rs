@@ -346,11 +346,17 @@ impl ForceElement for BallRaceContact {
             }
             let groove = Vec3::new(b.axial_offset, b.locus_radius * p.y / rho, b.locus_radius * p.z / rho);
             let d = p - groove;
-            let delta = d.norm() - b.free_distance;
+            let len = d.norm();
+            let delta = len - b.free_distance;
             let radial = (d.y * p.y + d.z * p.z) / rho;
-            let alpha = if b.inner { (-b.sense * d.x).atan2(-radial) } else { (b.sense * d.x).atan2(radial) };
-            if delta > 0.0 && alpha > 0.0 && alpha < 0.5 * PI {
-                e += 0.4 * b.table.stiffness(alpha.cos()) * delta * delta * delta.sqrt();
+            // the same test of the contact line as `apply`: 0 < α < π/2
+            let (sin_a, cos_a) = if b.inner {
+                (-b.sense * d.x / len, -radial / len)
+            } else {
+                (b.sense * d.x / len, radial / len)
+            };
+            if delta > 0.0 && sin_a > 0.0 && cos_a > 0.0 {
+                e += 0.4 * b.table.stiffness(cos_a) * delta * delta * delta.sqrt();
             }
         }
         e
