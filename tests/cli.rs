@@ -106,3 +106,27 @@ fn bench_reports_the_solver_figures() {
         raceway().args(["bench", &scene("quickstart-jeffcott.toml"), "--duration", "0 s"]).output().unwrap();
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--duration"));
 }
+
+/// `raceway info` lists the model a run integrates: a dynamic bearing's balls and cage and its
+/// contact elements; and, apart, the quasi-static equivalents the linearised analyses use.
+#[test]
+fn info_lists_the_run_model_and_the_analysis_equivalents() {
+    let out = raceway().args(["info", &scene("paper-table2-asymmetric.toml")]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let t = String::from_utf8_lossy(&out.stdout);
+    for line in [
+        "rigid body left_ball0:",
+        "rigid body right_ball14:",
+        "rigid body right_cage:",
+        "element left.inner_race (ball_race_contact)",
+        "element right.land (cage_land_contact)",
+        "flexible body rotor: 11 nodes",
+        "for modal, campbell, unbalance and static analyses the scene is built with:",
+        "  element left (ball_bearing_quasistatic)",
+    ] {
+        assert!(t.contains(line), "no `{line}` in:\n{t}");
+    }
+    // a scene without dynamic bearings has no second list
+    let q = raceway().args(["info", &scene("quickstart-jeffcott.toml")]).output().unwrap();
+    assert!(!String::from_utf8_lossy(&q.stdout).contains("analyses the scene is built with"));
+}

@@ -217,10 +217,12 @@ pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &
 
 /// `raceway info`: bodies, nodes and their positions, elements, channels.
 pub fn info(scene: &Path, set: &[String]) -> Result<()> {
-    let model = model_of(scene, set)?;
+    // the model a run integrates (a dynamic bearing's balls and cage included)
+    let loaded = load_scene(scene, set)?;
+    let model = loaded.build().map_err(|e| anyhow::anyhow!("{e}"))?;
     let s = &model.structure;
     for b in &s.rigid {
-        println!("rigid body {}: mass {} kg", b.name, b.mass);
+        println!("rigid body {}: mass {:.6} kg", b.name, b.mass);
     }
     for f in &s.flex {
         println!(
@@ -244,5 +246,17 @@ pub fn info(scene: &Path, set: &[String]) -> Result<()> {
         println!("element {name} ({})", e.typetag_name());
     }
     println!("{} state entries; {} recordable channels", s.layout.len(), model.channels().len());
+    // what the linearised analyses use instead, where it differs (dynamic bearings become their
+    // quasi-static equivalents)
+    let analysis = loaded.build_for_analysis().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let differs = analysis.element_names.len() != model.element_names.len()
+        || analysis.elements.iter().zip(&model.elements).any(|(a, b)| a.typetag_name() != b.typetag_name());
+    if differs {
+        println!("for modal, campbell, unbalance and static analyses the scene is built with:");
+        for (name, e) in analysis.element_names.iter().zip(&analysis.elements) {
+            println!("  element {name} ({})", e.typetag_name());
+        }
+        println!("  {} state entries", analysis.structure.layout.len());
+    }
     Ok(())
 }

@@ -227,7 +227,8 @@ enum Command {
     /// Write DIR/report.html: the plots of a run directory (orbit, time traces, spectra with the
     /// expected lines marked, ball angles and slip, cage orbit and speed). `run` writes it itself.
     Report(report::ReportArgs),
-    /// List a scene's bodies, nodes (with positions), elements and channels.
+    /// List a scene's bodies, nodes (with positions), elements and channels as a run builds
+    /// them, and the elements the linearised analyses use where they differ.
     Info {
         /// Scene file (TOML).
         scene: PathBuf,
