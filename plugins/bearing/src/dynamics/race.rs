@@ -104,6 +104,55 @@ struct Bound {
     xz: Vec<(f64, f64)>,
 }
 
+/// Where a ball centre stands against its groove (ring frame): Eqs. 1–4.
+#[derive(Clone, Copy, Debug)]
+struct ContactLine {
+    /// the groove curvature centre at the ball's azimuth
+    groove: Vec3,
+    /// from it to the ball centre, and its length
+    d: Vec3,
+    len: f64,
+    /// overlap δ = |d| − (f − ½)D
+    delta: f64,
+    /// sin α and cos α of the contact line (α = atan2(sin, cos) only for the signals)
+    sin_a: f64,
+    cos_a: f64,
+    /// the ball centre's distance from the ring axis and the (y, z) direction cosines of its azimuth
+    rho: f64,
+    cy: f64,
+    sz: f64,
+}
+
+impl ContactLine {
+    /// Overlapping, with α in (0, π/2): the contact line meets the groove, not the relieved
+    /// shoulder.
+    fn loaded(&self) -> bool {
+        self.delta > 0.0 && self.sin_a > 0.0 && self.cos_a > 0.0
+    }
+}
+
+impl Bound {
+    /// The contact line of a ball centre at `p` (ring frame); None on the ring axis.
+    #[inline]
+    fn contact_line(&self, p: &Vec3) -> Option<ContactLine> {
+        let rho = (p.y * p.y + p.z * p.z).sqrt();
+        if rho <= 0.0 {
+            return None;
+        }
+        let (cy, sz) = (p.y / rho, p.z / rho);
+        let groove = Vec3::new(self.axial_offset, self.locus_radius * cy, self.locus_radius * sz);
+        let d = p - groove;
+        let len = d.norm();
+        let radial = d.y * cy + d.z * sz;
+        let (sin_a, cos_a) = if self.inner {
+            (-self.sense * d.x / len, -radial / len)
+        } else {
+            (self.sense * d.x / len, radial / len)
+        };
+        Some(ContactLine { groove, d, len, delta: len - self.free_distance, sin_a, cos_a, rho, cy, sz })
+    }
+}
+
 /// The ball–race contact element of one race (scene tag `ball_race_contact`); the bearing
 /// component adds one per race.
 #[derive(Debug, Serialize, Deserialize)]
@@ -225,29 +274,13 @@ impl ForceElement for BallRaceContact {
         for (j, &bi) in b.bodies.balls.iter().enumerate() {
             let ball = ctx.rigid(bi);
             let c = ball.position;
-            let p = rm.transpose() * (c - o);
-            let rho = (p.y * p.y + p.z * p.z).sqrt();
             let st = &mut self.state[j];
             *st = ContactState::default();
-            if rho <= 0.0 {
-                continue;
-            }
-            let (cy, sz) = (p.y / rho, p.z / rho);
-            let groove = Vec3::new(b.axial_offset, b.locus_radius * cy, b.locus_radius * sz);
-            let d = p - groove;
-            let len = d.norm();
-            let delta = len - b.free_distance;
-            let radial = d.y * cy + d.z * sz;
-            // sin α and cos α of the contact line (α = atan2(sin, cos) only for the signals)
-            let (sin_a, cos_a) = if b.inner {
-                (-b.sense * d.x / len, -radial / len)
-            } else {
-                (b.sense * d.x / len, radial / len)
-            };
+            let Some(line) = b.contact_line(&(rm.transpose() * (c - o))) else { continue };
+            let ContactLine { groove, d, len, delta, sin_a, cos_a, rho, cy, sz } = line;
             st.overlap = delta;
             st.sin_cos = (sin_a, cos_a);
-            // α in (0, π/2): the contact line meets the groove, not the relieved shoulder
-            if delta <= 0.0 || sin_a <= 0.0 || cos_a <= 0.0 {
+            if !line.loaded() {
                 continue;
             }
             let n = rm * (d / len);
@@ -340,23 +373,8 @@ impl ForceElement for BallRaceContact {
         let mut e = 0.0;
         for &bi in &b.bodies.balls {
             let p = ring.orientation.inverse_transform_vector(&(ctx.rigid(bi).position - ring.position));
-            let rho = p.y.hypot(p.z);
-            if rho <= 0.0 {
-                continue;
-            }
-            let groove = Vec3::new(b.axial_offset, b.locus_radius * p.y / rho, b.locus_radius * p.z / rho);
-            let d = p - groove;
-            let len = d.norm();
-            let delta = len - b.free_distance;
-            let radial = (d.y * p.y + d.z * p.z) / rho;
-            // the same test of the contact line as `apply`: 0 < α < π/2
-            let (sin_a, cos_a) = if b.inner {
-                (-b.sense * d.x / len, -radial / len)
-            } else {
-                (b.sense * d.x / len, radial / len)
-            };
-            if delta > 0.0 && sin_a > 0.0 && cos_a > 0.0 {
-                e += 0.4 * b.table.stiffness(cos_a) * delta * delta * delta.sqrt();
+            if let Some(l) = b.contact_line(&p).filter(ContactLine::loaded) {
+                e += 0.4 * b.table.stiffness(l.cos_a) * l.delta * l.delta * l.delta.sqrt();
             }
         }
         e
