@@ -128,8 +128,7 @@ pub fn make_integrator(
 /// The model a run integrates and its initial state: the scene's initial state, or the static
 /// equilibrium it asks for (with free bodies, solved on the quasi-static equivalent and the model
 /// rebuilt there). `model` is the scene's simulation build.
-pub fn start(scene: &LoadedScene, model: Model) -> Result<(Model, Vec<f64>), SceneError> {
-    let mut model = model;
+pub fn start(scene: &LoadedScene, mut model: Model) -> Result<(Model, Vec<f64>), SceneError> {
     let sim = &scene.scene.simulation;
     let y0 = match sim.initial_state {
         crate::scene::InitialState::AsGiven => model.initial_state(),
