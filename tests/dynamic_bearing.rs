@@ -9,6 +9,7 @@ mod common;
 use raceway_bearing as _;
 use raceway_bearing::component::bearings_in;
 use raceway_bearing::quasistatic::QuasiStaticSolution;
+use raceway_bearing::traction_equilibrium::TractionEquilibrium;
 use raceway_core::analysis::spectrum::dominant_frequency;
 use raceway_core::model::Model;
 use raceway_core::scene::{LoadedScene, Override};
@@ -77,8 +78,9 @@ fn steady_state(loaded: &LoadedScene) -> [f64; 5] {
 /// 10000 rpm the loads and cage speed hold, but the contact angles differ from Jones–Harris with
 /// outer-raceway control by ~0.4–0.5°: the dynamic model does not impose raceway control; its
 /// traction shares the balls' gyroscopic moment between the races, so its angles must lie between
-/// the outer- and inner-control solutions (checked), nearer the outer one. VALIDATION.md records
-/// both figures.
+/// the outer- and inner-control solutions (checked), nearer the outer one. The reference without
+/// the control hypothesis is `axial_preload_steady_state_matches_the_traction_equilibrium`.
+/// VALIDATION.md records both figures.
 #[test]
 fn axial_preload_steady_state_matches_jones_harris() {
     for (rpm, angle_tol_deg) in [(5400.0, 0.3), (10000.0, f64::NAN)] {
@@ -501,4 +503,140 @@ fn initial_state_is_the_jones_harris_solution() {
     // the ball surface speed is ~14 m/s; no-slip at the outer contact centre to 1e-3 of it
     eprintln!("measured: outer-contact slip at t = 0 at most {worst_slip:.2e} m/s");
     assert!(worst_slip < 0.014, "outer slip {worst_slip}");
+}
+
+/// The scene bearing's traction-consistent steady state (no raceway-control hypothesis) at `rpm`.
+fn traction_equilibrium(loaded: &LoadedScene, rpm: f64) -> TractionEquilibrium {
+    let b = &bearings_in(loaded).unwrap()[0].component;
+    b.traction_equilibrium(rpm * std::f64::consts::PI / 30.0).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Mean over the last half of a run of ball 0's absolute angular velocity, resolved in its
+/// (axial, radial, tangential) axes, and of its orbital speed.
+fn ball_spin(loaded: &LoadedScene) -> ([f64; 3], f64) {
+    let model = loaded.build().unwrap();
+    let chans = model.channels();
+    let names: Vec<String> = ["position.y", "position.z", "velocity.y", "velocity.z"]
+        .iter()
+        .chain(&["orientation.w", "orientation.x", "orientation.y", "orientation.z"])
+        .chain(&["angular_velocity.x", "angular_velocity.y", "angular_velocity.z"])
+        .map(|c| format!("left_ball0.{c}"))
+        .collect();
+    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
+    drop(model);
+    let t_end = loaded.scene.simulation.duration.value();
+    let (mut sum, mut orbit, mut count) = ([0.0; 3], 0.0, 0.0);
+    let mut o = vec![0.0; sel.len()];
+    let mut buf = Vec::new();
+    common::integrate(loaded, 1e-4, |t, y, m| {
+        if t < 0.5 * t_end {
+            return;
+        }
+        m.read_channels(t, y, &sel, &mut o, &mut buf);
+        let (py, pz, vy, vz) = (o[0], o[1], o[2], o[3]);
+        let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(o[4], o[5], o[6], o[7]));
+        // the angular-velocity channels are in the ball's body axes
+        let w = q * nalgebra::Vector3::new(o[8], o[9], o[10]);
+        let r = (py * py + pz * pz).sqrt();
+        let (c, s) = (py / r, pz / r);
+        sum[0] += w.x;
+        sum[1] += w.y * c + w.z * s;
+        sum[2] += -w.y * s + w.z * c;
+        orbit += (-vy * s + vz * c) / r;
+        count += 1.0;
+    });
+    (sum.map(|x| x / count), orbit / count)
+}
+
+/// The reference that shares the dynamic model's assumptions: the steady state of a ball under
+/// pure axial load solved directly, with its friction from the scene's traction law and no
+/// raceway-control hypothesis (`raceway_bearing::traction_equilibrium`, written apart from the
+/// dynamic elements). The dynamic steady state (60 ms, mean over the last 30 ms: the spin axis settles in ~30 ms)
+/// reproduces it at
+/// 5400 and 10000 rpm: contact angles within 0.02° (the issue asks 0.3° of its reference), loads
+/// within 0.2 %, cage speed within 0.3 % (the solution leaves the cage's drag out), the ball's
+/// angular velocity within 1 % and its spin-axis pitch within 0.3°. The same solution says how
+/// the gyroscopic moment is shared, which is why outer-control Jones–Harris misses at 10000 rpm.
+#[test]
+fn axial_preload_steady_state_matches_the_traction_equilibrium() {
+    for rpm in [5400.0, 10000.0] {
+        let loaded =
+            scene(&[&format!("shaft.speed=\"{rpm} rpm\""), "simulation.duration=\"60 ms\"", NO_GRAVITY]);
+        let te = traction_equilibrium(&loaded, rpm);
+        assert!(te.residual < 1e-9);
+        let [qi, qo, ai, ao, wc] = steady_state(&loaded);
+        let (w, orbit) = ball_spin(&loaded);
+        let pitch = |w: &[f64; 3], orbit: f64| (w[1] / (w[0] - orbit)).atan();
+        let (p_dyn, p_ref) = (pitch(&w, orbit), te.pitch_angle);
+        eprintln!(
+            "{rpm} rpm, dynamic vs traction equilibrium: Q_i {qi:.3} / {:.3} N, Q_o {qo:.3} / {:.3} N, α_i {:.4}° / {:.4}°, α_o {:.4}° / {:.4}°, cage {wc:.3} / {:.3} rad/s, Ω {:.1?} / {:.1?} rad/s, pitch {:.3}° / {:.3}°; gyroscopic moment {:.4} N m, {:.1} % reacted at the inner contact",
+            te.inner.load,
+            te.outer.load,
+            ai.to_degrees(),
+            te.inner.contact_angle.to_degrees(),
+            ao.to_degrees(),
+            te.outer.contact_angle.to_degrees(),
+            te.orbital_speed,
+            w,
+            te.ball_angular_velocity,
+            p_dyn.to_degrees(),
+            p_ref.to_degrees(),
+            te.gyroscopic_moment,
+            100.0 * te.inner_share,
+        );
+        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+        assert!(rel(qi, te.inner.load) < 2e-3 && rel(qo, te.outer.load) < 2e-3, "loads");
+        assert!((ai - te.inner.contact_angle).to_degrees().abs() < 0.02, "α_i");
+        assert!((ao - te.outer.contact_angle).to_degrees().abs() < 0.02, "α_o");
+        assert!(rel(wc, te.orbital_speed) < 3e-3, "cage speed");
+        let wn = nalgebra::Vector3::from(te.ball_angular_velocity).norm();
+        let dw = (nalgebra::Vector3::from(w) - nalgebra::Vector3::from(te.ball_angular_velocity)).norm();
+        assert!(dw / wn < 0.01, "ball angular velocity {w:?}");
+        assert!((p_dyn - p_ref).to_degrees().abs() < 0.3, "pitch");
+        // both contacts react part of the gyroscopic moment; outer control would be 0
+        assert!(te.inner_share > 0.2 && te.inner_share < 0.8, "inner share {}", te.inner_share);
+    }
+}
+
+/// At rest the traction equilibrium has no friction, centrifugal or gyroscopic load and is the
+/// static Jones–Harris solution: two solvers of the same geometry and Hertz law, written apart.
+#[test]
+fn traction_equilibrium_at_rest_is_static_jones_harris() {
+    let loaded = scene(&["shaft.speed=\"0 rpm\""]);
+    let jh = jones_harris(&loaded, 0.0);
+    let te = traction_equilibrium(&loaded, 0.0);
+    let b0 = &jh.balls[0];
+    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+    eprintln!(
+        "at rest: Q_i {:.4} / {:.4} N, α_i {:.5}° / {:.5}°, α_o {:.5}° / {:.5}°, δ_a {:.5} / {:.5} µm",
+        te.inner.load,
+        b0.load_inner,
+        te.inner.contact_angle.to_degrees(),
+        b0.contact_angle_inner.to_degrees(),
+        te.outer.contact_angle.to_degrees(),
+        b0.contact_angle_outer.to_degrees(),
+        te.ring_displacement * 1e6,
+        jh.ring_displacement[0] * 1e6
+    );
+    assert!(rel(te.inner.load, b0.load_inner) < 1e-6 && rel(te.outer.load, b0.load_outer) < 1e-6);
+    assert!((te.inner.contact_angle - b0.contact_angle_inner).abs() < 1e-7);
+    assert!((te.outer.contact_angle - b0.contact_angle_outer).abs() < 1e-7);
+    assert!(rel(te.ring_displacement, jh.ring_displacement[0]) < 1e-6);
+    assert!(te.gyroscopic_moment.abs() < 1e-12);
+}
+
+/// The traction equilibrium is written for a dynamic bearing under a pure axial load; anything
+/// else is refused with the key to change.
+#[test]
+fn traction_equilibrium_refuses_what_it_does_not_model() {
+    let radial = scene(&["left.quasistatic.load.radial_y=\"100 N\""]);
+    let b = &bearings_in(&radial).unwrap()[0].component;
+    let e = b.traction_equilibrium(1000.0).unwrap_err();
+    assert_eq!(e.key, "quasistatic.load");
+    assert!(e.message.contains("pure axial"), "{}", e.message);
+    let mut spring = b.clone();
+    spring.dynamics = None;
+    spring.quasistatic.load.radial_y = None;
+    let e = spring.traction_equilibrium(1000.0).unwrap_err();
+    assert_eq!(e.key, "dynamics");
 }

@@ -234,3 +234,37 @@ fn varying_compliance_repeats_at_the_ball_pass_period() {
     assert!((a - b).abs() < 1e-9 * a.abs(), "{a} vs {b}");
     assert!((a - c).abs() > 1e-4 * a.abs(), "no variation: {a} vs {c}");
 }
+
+/// `raceway quasistatic --traction`: the dynamic bearing's traction-consistent steady state as a
+/// table and as JSON (its figures are checked against the dynamic run in
+/// `tests/dynamic_bearing.rs`); a spring bearing is refused with the key to add.
+#[test]
+fn quasistatic_traction_table_json_and_errors() {
+    let axial = scene("bearing-axial-preload.toml");
+    let v = json_of(&["quasistatic", &axial, "--traction", "--json"]);
+    let b = &v["bearings"][0];
+    assert_eq!(b["name"], "left");
+    assert!((b["axial_load_n"].as_f64().unwrap() - 1180.0).abs() < 1e-9);
+    let share = b["inner_share"].as_f64().unwrap();
+    assert!(share > 0.0 && share < 1.0, "{share}");
+    for race in ["inner", "outer"] {
+        let a = b[race]["contact_angle_deg"].as_f64().unwrap();
+        assert!(a > 15.0 && a < 21.0, "{race} {a}");
+        assert_eq!(b[race]["traction_n"].as_array().unwrap().len(), 3);
+    }
+    // the inner ring's axial balance: Z (Q_i sin α_i + traction_i·x̂) = F_a, the traction
+    // carrying part of the thrust
+    let (qi, ai) =
+        (b["inner"]["load_n"].as_f64().unwrap(), b["inner"]["contact_angle_deg"].as_f64().unwrap());
+    let tx = b["inner"]["traction_n"][0].as_f64().unwrap();
+    assert!((12.0 * (qi * ai.to_radians().sin() + tx) - 1180.0).abs() < 1e-6, "{qi} {ai} {tx}");
+    let out = raceway().args(["quasistatic", &axial, "--traction"]).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("no raceway control") && text.contains("reacted"), "{text}");
+    let out =
+        raceway().args(["quasistatic", &scene("bearing-table2-left.toml"), "--traction"]).output().unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("dynamics") && err.contains("dynamic bearing"), "{err}");
+}

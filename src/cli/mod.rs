@@ -168,6 +168,10 @@ enum Command {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// Solve a dynamic bearing under pure axial load with its friction from the traction
+        /// law instead of a raceway-control hypothesis (the dynamic bearing's steady state).
+        #[arg(long)]
+        traction: bool,
         /// Override a scene value (see `run --help`).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
@@ -335,8 +339,8 @@ pub fn main() -> ExitCode {
         Command::Static { scene, speed, json, out, set } => {
             analyses::statics(&scene, &speed, json, out.as_deref(), &set).map(|_| ExitCode::SUCCESS)
         }
-        Command::Quasistatic { scene, bearing, speed, json, set } => {
-            quasistatic::quasistatic(&scene, bearing.as_deref(), speed.as_deref(), json, &set)
+        Command::Quasistatic { scene, bearing, speed, json, traction, set } => {
+            quasistatic::quasistatic(&scene, bearing.as_deref(), speed.as_deref(), json, traction, &set)
                 .map(|_| ExitCode::SUCCESS)
         }
         Command::Info { scene, set } => analyses::info(&scene, &set).map(|_| ExitCode::SUCCESS),

@@ -7,6 +7,14 @@
 //! "load_inner_n", "load_outer_n", "contact_angle_inner_deg", "contact_angle_outer_deg",
 //! "orbital_speed_rad_s", "spin_speed_rad_s", "film_central_inner_m"}]}]}
 //!
+//! With `--traction`, a dynamic bearing under a pure axial load is solved instead without a
+//! raceway-control hypothesis, its friction from the scene's traction law
+//! (`raceway_bearing::traction_equilibrium`), JSON {"bearings": [{"name", "shaft_speed_rad_s",
+//! "axial_load_n", "ring_axial_displacement_m", "orbital_speed_rad_s",
+//! "ball_angular_velocity_rad_s": [axial, radial, tangential], "pitch_angle_deg",
+//! "gyroscopic_moment_n_m", "inner_share", "inner": {...}, "outer": {...}}]} with per contact
+//! "load_n", "contact_angle_deg", "traction_n" and "moment_n_m".
+//!
 //! The speed is `--speed`, else the bearing's `quasistatic.speed`, else its node's shaft speed,
 //! else 0. `film_central_inner_m` is the Hamrock–Dowson central film (notes §4.1) at the inner
 //! contact, null for an unloaded ball.
@@ -15,6 +23,7 @@ use super::load_scene;
 use anyhow::{Result, bail};
 use raceway_bearing::QuasiStaticSolution;
 use raceway_bearing::component::{SceneBearing, bearings_in};
+use raceway_bearing::traction_equilibrium::{TractionContact, TractionEquilibrium};
 use raceway_core::model::Model;
 use raceway_core::units::AngularVelocity;
 use serde_json::{Value, json};
@@ -90,6 +99,64 @@ fn print_table(name: &str, s: &QuasiStaticSolution) {
     }
 }
 
+fn contact_json(c: &TractionContact) -> Value {
+    json!({
+        "load_n": c.load,
+        "contact_angle_deg": c.contact_angle.to_degrees(),
+        "traction_n": c.traction,
+        "moment_n_m": c.moment,
+    })
+}
+
+fn traction_json(name: &str, t: &TractionEquilibrium) -> Value {
+    json!({
+        "name": name,
+        "shaft_speed_rad_s": t.shaft_speed,
+        "axial_load_n": t.axial_load,
+        "ring_axial_displacement_m": t.ring_displacement,
+        "orbital_speed_rad_s": t.orbital_speed,
+        "ball_angular_velocity_rad_s": t.ball_angular_velocity,
+        "pitch_angle_deg": t.pitch_angle.to_degrees(),
+        "gyroscopic_moment_n_m": t.gyroscopic_moment,
+        "inner_share": t.inner_share,
+        "inner": contact_json(&t.inner),
+        "outer": contact_json(&t.outer),
+    })
+}
+
+fn print_traction(name: &str, t: &TractionEquilibrium) {
+    println!(
+        "bearing {name} at {:.1} rpm, {:.1} N axial, friction from the traction law (no raceway control):",
+        t.shaft_speed * 30.0 / std::f64::consts::PI,
+        t.axial_load
+    );
+    println!(
+        "  cage {:.3} rad/s; ring axial displacement {:.4} µm; ball Ω (axial, radial, tangential) {:.2}, {:.2}, {:.2} rad/s, spin-axis pitch {:.3}°",
+        t.orbital_speed,
+        t.ring_displacement * 1e6,
+        t.ball_angular_velocity[0],
+        t.ball_angular_velocity[1],
+        t.ball_angular_velocity[2],
+        t.pitch_angle.to_degrees()
+    );
+    println!(
+        "  gyroscopic moment {:.4e} N m, reacted {:.1} % at the inner contact and {:.1} % at the outer",
+        t.gyroscopic_moment,
+        100.0 * t.inner_share,
+        100.0 * (1.0 - t.inner_share)
+    );
+    for (race, c) in [("inner", &t.inner), ("outer", &t.outer)] {
+        println!(
+            "  {race}: Q {:.3} N, α {:.4}°, traction (axial, radial, tangential) {:.4}, {:.4}, {:.4} N",
+            c.load,
+            c.contact_angle.to_degrees(),
+            c.traction[0],
+            c.traction[1],
+            c.traction[2]
+        );
+    }
+}
+
 /// The node's shaft speed (rad/s) at t = 0, if the bearing sits on a spinning node.
 fn node_speed(model: &Option<Model>, b: &SceneBearing) -> Option<f64> {
     let (m, node) = (model.as_ref()?, b.component.node.as_ref()?);
@@ -104,6 +171,7 @@ pub fn quasistatic(
     bearing: Option<&str>,
     speed: Option<&str>,
     json: bool,
+    traction: bool,
     set: &[String],
 ) -> Result<()> {
     let loaded = load_scene(scene, set)?;
@@ -138,6 +206,17 @@ pub fn quasistatic(
             .or(c.quasistatic.speed.map(|s| s.value()))
             .or_else(|| node_speed(&model, b))
             .unwrap_or(0.0);
+        if traction {
+            let t = c
+                .traction_equilibrium(w)
+                .map_err(|e| anyhow::anyhow!("{}", loaded.error(&b.key, e.to_string())))?;
+            if json {
+                out.push(traction_json(&c.name, &t));
+            } else {
+                print_traction(&c.name, &t);
+            }
+            continue;
+        }
         let jh = c.jones_harris().map_err(|e| anyhow::anyhow!("{}", loaded.error(&b.key, e.to_string())))?;
         let op = c.operating(w).map_err(|e| anyhow::anyhow!("{}", loaded.error(&b.key, e.to_string())))?;
         let s = jh.solve(&op).map_err(|e| anyhow::anyhow!("bearing `{}`: {e}", c.name))?;

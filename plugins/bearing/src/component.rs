@@ -23,6 +23,7 @@ use crate::dynamics::{BearingBodies, BearingData, DynamicsSpec};
 use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, LubricantSpec};
 use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating, RacewayControl, RingDof};
 use crate::spring::SpringModel;
+use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibrium};
 use raceway_core::body::RigidBody;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::fem::material::MaterialSpec;
@@ -272,6 +273,35 @@ impl BallBearingComponent {
                 Ok(sense * sol.ring_displacement[0])
             }
         }
+    }
+
+    /// The traction-consistent steady state of this dynamic bearing at shaft speed `speed`
+    /// (rad/s) under the `quasistatic` operating point, which must be a pure axial load
+    /// ([`crate::traction_equilibrium`]); started from the Jones–Harris solution there.
+    pub fn traction_equilibrium(&self, speed: f64) -> Result<TractionEquilibrium, GeometryError> {
+        let err = |key: &str, message: String| GeometryError { key: key.into(), message };
+        let dy = self.dynamics.as_ref().ok_or_else(|| {
+            err("dynamics", "the traction equilibrium needs a dynamic bearing (a `dynamics` table)".into())
+        })?;
+        let op = self.operating(speed)?;
+        let axial = match op.dofs {
+            [RingDof::Force(f), rest @ ..] if rest.iter().all(|d| *d == RingDof::Force(0.0)) => f,
+            _ => {
+                return Err(err(
+                    "quasistatic.load",
+                    "the traction equilibrium is written for a pure axial load only".into(),
+                ));
+            }
+        };
+        let mut dy = dy.clone();
+        dy.preload_shift = Some(Length::si(self.preload_shift()?));
+        dy.preload = None;
+        let start = self
+            .jones_harris()?
+            .solve(&op)
+            .map_err(|e| err("quasistatic", format!("the Jones–Harris start failed: {e}")))?;
+        axial_traction_equilibrium(&self.bearing_data(&dy), speed, axial, &start)
+            .map_err(|e| err("dynamics", e.to_string()))
     }
 
     /// The dynamics spec with a force preload turned into its shift (what the elements use).

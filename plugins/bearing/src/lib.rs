@@ -7,6 +7,8 @@
 //! - [`quasistatic`]: the Jones–Harris quasi-static model at speed (§3.2);
 //! - [`dynamics`]: the dynamic bearing (paper Eqs. 1–32): balls and cage as rigid bodies, the
 //!   ball–race, ball–pocket and cage–land contact elements, the initial state from Jones–Harris;
+//! - [`traction_equilibrium`]: the steady state of a ball under pure axial load with its friction
+//!   from the traction law (no raceway-control hypothesis), the dynamic bearing's reference;
 //! - [`broad_phase`]: which balls need the pocket narrow phase;
 //! - [`component`]: the scene component `angular_contact_ball_bearing` (spring or dynamic) and
 //!   the spring's force element `ball_bearing_spring`, and the scene reader used by
@@ -20,6 +22,7 @@ pub mod dynamics;
 pub mod geometry;
 pub mod quasistatic;
 pub mod spring;
+pub mod traction_equilibrium;
 
 pub use component::{BallBearingComponent, BallBearingSpring};
 pub use geometry::BearingGeometry;

@@ -471,6 +471,28 @@ pub fn cage_inertia(g: &BearingGeometry) -> Option<(f64, f64, f64)> {
     Some((m, polar, diametral))
 }
 
+/// A race's groove curvature centre in a ball's load plane with the rings undisplaced (paper
+/// Eq. 1): (f − ½)D, and the centre's (axial offset, locus radius) from the bearing centre. The
+/// free contact line through both centres makes the free contact angle; each race's clearance
+/// moves its centre along it, and the inner one shifts axially by the mounting `shift` (m) in the
+/// thrust direction `sense`.
+pub(crate) fn groove_centre(g: &BearingGeometry, inner: bool, sense: f64, shift: f64) -> (f64, [f64; 2]) {
+    let (f, clearance) = if inner {
+        (g.inner_conformity, g.race_clearance.0)
+    } else {
+        (g.outer_conformity, g.race_clearance.1)
+    };
+    let free_distance = (f - 0.5) * g.ball_diameter;
+    let l0 = free_distance - clearance;
+    let (sa, ca) = g.free_contact_angle.sin_cos();
+    let centre = if inner {
+        [sense * (l0 * sa + shift), 0.5 * g.pitch_diameter + l0 * ca]
+    } else {
+        [-sense * l0 * sa, 0.5 * g.pitch_diameter - l0 * ca]
+    };
+    (free_distance, centre)
+}
+
 /// Exact shares of the Hertz line load q(ξ) ∝ 1 − ξ² over `n` equal strips of ξ ∈ [−1, 1], and
 /// the strips' mid-points.
 pub(crate) fn strip_weights(n: usize) -> (Vec<f64>, Vec<f64>) {

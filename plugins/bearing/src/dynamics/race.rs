@@ -11,7 +11,9 @@
 //! moments are summed on the ball and, reversed, on the ring (Eqs. 9–12). Contact damping
 //! c = 2ζ√(k_c m_b) acts on the rate of overlap; the normal force never pulls.
 
-use super::{BearingBodies, BearingData, BoundBodies, ContactTable, build_error, strip_weights};
+use super::{
+    BearingBodies, BearingData, BoundBodies, ContactTable, build_error, groove_centre, strip_weights,
+};
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
 use raceway_core::model::{BodyRef, BuildError, Context, Loads, Resolver};
@@ -211,14 +213,7 @@ impl ForceElement for BallRaceContact {
         let inner = self.race == Race::Inner;
         let table = ContactTable::new(&g, inner)?;
         let d = g.ball_diameter;
-        let (f, clearance) = if inner {
-            (g.inner_conformity, g.race_clearance.0)
-        } else {
-            (g.outer_conformity, g.race_clearance.1)
-        };
-        let free_distance = (f - 0.5) * d;
-        let l0 = free_distance - clearance;
-        let (sa, ca) = g.free_contact_angle.sin_cos();
+        let f = if inner { g.inner_conformity } else { g.outer_conformity };
         let sense = self.bearing.thrust_direction.sense();
         let shift = dy.preload_shift.map_or(0.0, |l| l.value());
         if !shift.is_finite() || shift.abs() > g.centre_distance {
@@ -230,11 +225,7 @@ impl ForceElement for BallRaceContact {
                 ),
             ));
         }
-        let (locus_radius, axial_offset) = if inner {
-            (0.5 * g.pitch_diameter + l0 * ca, sense * (l0 * sa + shift))
-        } else {
-            (0.5 * g.pitch_diameter - l0 * ca, -sense * l0 * sa)
-        };
+        let (free_distance, [axial_offset, locus_radius]) = groove_centre(&g, inner, sense, shift);
         let (weights, xi) = strip_weights(dy.strips);
         self.state = vec![ContactState::default(); g.ball_count];
         self.bound = Some(Bound {
