@@ -566,8 +566,10 @@ fn axial_preload_steady_state_matches_the_traction_equilibrium() {
         assert!(te.residual < 1e-9);
         let [qi, qo, ai, ao, wc] = steady_state(&loaded);
         let (w, orbit) = ball_spin(&loaded);
-        let pitch = |w: &[f64; 3], orbit: f64| (w[1] / (w[0] - orbit)).atan();
-        let (p_dyn, p_ref) = (pitch(&w, orbit), te.pitch_angle);
+        // β with Jones–Harris' sign (thrust towards +x): −atan(Ω_y/(Ω_x − ω_m))
+        let pitch = |w: &[f64; 3], orbit: f64| -(w[1] / (w[0] - orbit)).atan();
+        let (p_dyn, p_ref) = (pitch(&w, orbit), te.pitch_angle.unwrap());
+        let share = te.inner_share.unwrap();
         eprintln!(
             "{rpm} rpm, dynamic vs traction equilibrium: Q_i {qi:.3} / {:.3} N, Q_o {qo:.3} / {:.3} N, α_i {:.4}° / {:.4}°, α_o {:.4}° / {:.4}°, cage {wc:.3} / {:.3} rad/s, Ω {:.1?} / {:.1?} rad/s, pitch {:.3}° / {:.3}°; gyroscopic moment {:.4} N m, {:.1} % reacted at the inner contact",
             te.inner.load,
@@ -582,7 +584,7 @@ fn axial_preload_steady_state_matches_the_traction_equilibrium() {
             p_dyn.to_degrees(),
             p_ref.to_degrees(),
             te.gyroscopic_moment,
-            100.0 * te.inner_share,
+            100.0 * share,
         );
         let rel = |a: f64, b: f64| (a / b - 1.0).abs();
         assert!(rel(qi, te.inner.load) < 2e-3 && rel(qo, te.outer.load) < 2e-3, "loads");
@@ -594,7 +596,18 @@ fn axial_preload_steady_state_matches_the_traction_equilibrium() {
         assert!(dw / wn < 0.01, "ball angular velocity {w:?}");
         assert!((p_dyn - p_ref).to_degrees().abs() < 0.3, "pitch");
         // both contacts react part of the gyroscopic moment; outer control would be 0
-        assert!(te.inner_share > 0.2 && te.inner_share < 0.8, "inner share {}", te.inner_share);
+        assert!(share > 0.2 && share < 0.8, "inner share {share}");
+        // the signs are Jones–Harris': β and M_g as in its outer-control solution, which tilts
+        // the axis less (13.8° at 10000 rpm) and so has the smaller moment
+        let jh = &jones_harris(&loaded, rpm).balls[0];
+        eprintln!(
+            "  outer-control Jones–Harris: β {:.3}°, M_g {:.4} N m",
+            jh.pitch_angle.to_degrees(),
+            jh.gyroscopic_moment
+        );
+        assert!(p_ref > jh.pitch_angle && jh.pitch_angle > 0.0, "pitch sign");
+        assert!(te.gyroscopic_moment * jh.gyroscopic_moment > 0.0, "M_g sign");
+        assert!(te.gyroscopic_moment.abs() > jh.gyroscopic_moment.abs());
     }
 }
 
@@ -623,10 +636,12 @@ fn traction_equilibrium_at_rest_is_static_jones_harris() {
     assert!((te.outer.contact_angle - b0.contact_angle_outer).abs() < 1e-7);
     assert!(rel(te.ring_displacement, jh.ring_displacement[0]) < 1e-6);
     assert!(te.gyroscopic_moment.abs() < 1e-12);
+    assert_eq!(te.inner_share, None, "no moment to share at rest");
 }
 
 /// The traction equilibrium is written for a dynamic bearing under a pure axial load; anything
-/// else is refused with the key to change.
+/// else is refused with the key to change, as are a bad strip count and a frictionless bearing
+/// (whose ball spin nothing determines).
 #[test]
 fn traction_equilibrium_refuses_what_it_does_not_model() {
     let radial = scene(&["left.quasistatic.load.radial_y=\"100 N\""]);
@@ -639,4 +654,11 @@ fn traction_equilibrium_refuses_what_it_does_not_model() {
     spring.quasistatic.load.radial_y = None;
     let e = spring.traction_equilibrium(1000.0).unwrap_err();
     assert_eq!(e.key, "dynamics");
+    let no_strips = scene(&["left.dynamics.strips=0"]);
+    let e = bearings_in(&no_strips).unwrap()[0].component.traction_equilibrium(1000.0).unwrap_err();
+    assert!(e.message.contains("dynamics.strips"), "{}", e.message);
+    // without friction nothing fixes the ball's spin: refused, with the reason
+    let frictionless = scene(&["left.dynamics.traction={ type = \"none\" }"]);
+    let e = bearings_in(&frictionless).unwrap()[0].component.traction_equilibrium(1000.0).unwrap_err();
+    assert!(e.message.contains("undetermined"), "{}", e.message);
 }

@@ -13,7 +13,9 @@
 //! "axial_load_n", "ring_axial_displacement_m", "orbital_speed_rad_s",
 //! "ball_angular_velocity_rad_s": [axial, radial, tangential], "pitch_angle_deg",
 //! "gyroscopic_moment_n_m", "inner_share", "inner": {...}, "outer": {...}}]} with per contact
-//! "load_n", "contact_angle_deg", "traction_n" and "moment_n_m".
+//! "load_n", "contact_angle_deg", "traction_n" and "moment_n_m" (axial, radial, tangential
+//! components on the ball). β and M_g have Jones–Harris' signs; the pitch and the share are null
+//! at rest.
 //!
 //! The speed is `--speed`, else the bearing's `quasistatic.speed`, else its node's shaft speed,
 //! else 0. `film_central_inner_m` is the Hamrock–Dowson central film (notes §4.1) at the inner
@@ -116,7 +118,7 @@ fn traction_json(name: &str, t: &TractionEquilibrium) -> Value {
         "ring_axial_displacement_m": t.ring_displacement,
         "orbital_speed_rad_s": t.orbital_speed,
         "ball_angular_velocity_rad_s": t.ball_angular_velocity,
-        "pitch_angle_deg": t.pitch_angle.to_degrees(),
+        "pitch_angle_deg": t.pitch_angle.map(f64::to_degrees),
         "gyroscopic_moment_n_m": t.gyroscopic_moment,
         "inner_share": t.inner_share,
         "inner": contact_json(&t.inner),
@@ -130,21 +132,25 @@ fn print_traction(name: &str, t: &TractionEquilibrium) {
         t.shaft_speed * 30.0 / std::f64::consts::PI,
         t.axial_load
     );
+    let pitch =
+        t.pitch_angle.map_or("none (the ball does not spin)".into(), |b| format!("{:.3}°", b.to_degrees()));
     println!(
-        "  cage {:.3} rad/s; ring axial displacement {:.4} µm; ball Ω (axial, radial, tangential) {:.2}, {:.2}, {:.2} rad/s, spin-axis pitch {:.3}°",
+        "  cage {:.3} rad/s; ring axial displacement {:.4} µm; ball Ω (axial, radial, tangential) {:.2}, {:.2}, {:.2} rad/s, spin-axis pitch β {pitch}",
         t.orbital_speed,
         t.ring_displacement * 1e6,
         t.ball_angular_velocity[0],
         t.ball_angular_velocity[1],
         t.ball_angular_velocity[2],
-        t.pitch_angle.to_degrees()
     );
-    println!(
-        "  gyroscopic moment {:.4e} N m, reacted {:.1} % at the inner contact and {:.1} % at the outer",
-        t.gyroscopic_moment,
-        100.0 * t.inner_share,
-        100.0 * (1.0 - t.inner_share)
-    );
+    match t.inner_share {
+        Some(share) => println!(
+            "  gyroscopic moment M_g {:.4e} N m, reacted {:.1} % at the inner contact and {:.1} % at the outer",
+            t.gyroscopic_moment,
+            100.0 * share,
+            100.0 * (1.0 - share)
+        ),
+        None => println!("  no gyroscopic moment (at rest)"),
+    }
     for (race, c) in [("inner", &t.inner), ("outer", &t.outer)] {
         println!(
             "  {race}: Q {:.3} N, α {:.4}°, traction (axial, radial, tangential) {:.4}, {:.4}, {:.4} N",

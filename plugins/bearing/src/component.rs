@@ -289,7 +289,9 @@ impl BallBearingComponent {
             _ => {
                 return Err(err(
                     "quasistatic.load",
-                    "the traction equilibrium is written for a pure axial load only".into(),
+                    "the traction equilibrium is written for a pure axial load (a force, no prescribed \
+                     displacement) only"
+                        .into(),
                 ));
             }
         };

@@ -173,6 +173,9 @@ pub enum QuasiStaticError {
     /// Newton did not converge, even with continuation.
     #[error("the quasi-static equilibrium did not converge: {0}")]
     NoConvergence(String),
+    /// The problem handed to a solver is outside what it models.
+    #[error("{0}")]
+    Invalid(String),
 }
 
 /// A bearing prepared for Jones–Harris solutions.

@@ -14,21 +14,24 @@
 //! axial displacement u, Ω (three components) and ω_m: seven. The equations are the ball's
 //! force balance with the centrifugal force, Σ F + m ω_m² y_b ŷ = 0 (three), its moment balance
 //! with the gyroscopic term, Σ M = d(J Ω)/dt = ω_m x̂ × J Ω (three), and the inner ring's axial
-//! balance, F_a = Z × (the axial force of one ball on it) (one).
+//! balance, F_a = Z × (the axial force of the inner race on one ball) (one).
 //!
 //! Each contact is written here independently of the dynamic element: the overlap and
 //! contact angle from the ball centre, the exact Hertz solution at that angle (not the element's
 //! table), the ellipse cut into the same strips across its major axis, each strip point on the
 //! pressure surface of paper Eq. 5, its slip as a cross product of the relative angular velocity
 //! with the point's position, and the strip tractions from the scene's `TractionLaw` (the film
-//! from its `FilmThickness` law when the traction law uses one). It shares with the element the
+//! from its `FilmThickness` law when the traction law uses one, given the exact Hertz contact
+//! where the element uses its table's nearest node). It shares with the element the
 //! physics it is meant to share: the groove curvature centres (paper Eq. 1), the strip weights
 //! and the laws. The at-rest solution is checked against static Jones–Harris, whose geometry is
 //! its own.
 //!
 //! Left out, as small at this operating point: the cage (the pocket force that drives it against
 //! its land drag, and the pocket friction), and contact damping (nothing moves in the orbiting
-//! frame). Pure axial load only.
+//! frame). Left out by construction: gravity and any load but the axial force. Signs follow
+//! Jones–Harris: β and M_g have the signs of [`crate::quasistatic::BallSolution`]'s (Harris':
+//! β > 0, and M_g < 0 for a positive shaft speed).
 
 use crate::dynamics::{BearingData, groove_centre, strip_weights};
 use crate::geometry::BearingGeometry;
@@ -67,13 +70,15 @@ pub struct TractionEquilibrium {
     pub orbital_speed: f64,
     /// Ball angular velocity Ω, absolute, (axial, radial, tangential) (rad/s).
     pub ball_angular_velocity: [f64; 3],
-    /// Pitch β of the ball's spin axis relative to the orbiting frame, Ω − ω_m x̂, from the
-    /// bearing axis (rad, in (−π/2, π/2]).
-    pub pitch_angle: f64,
-    /// Gyroscopic moment J ω_m Ω_y about the tangential axis (N m).
+    /// Pitch β of the ball's spin axis relative to the orbiting frame, Ω − ω_m x̂, projected on
+    /// the load plane, with the sign of Jones–Harris' β (rad); None when the ball does not spin.
+    pub pitch_angle: Option<f64>,
+    /// Gyroscopic moment |J ω_m Ω_y| about the tangential axis, with the sign of Jones–Harris'
+    /// M_g (N m).
     pub gyroscopic_moment: f64,
-    /// Fraction of the gyroscopic moment reacted at the inner contact (outer control: 0).
-    pub inner_share: f64,
+    /// Fraction of the gyroscopic moment reacted at the inner contact (outer control would be 0);
+    /// None without a gyroscopic moment (at rest).
+    pub inner_share: Option<f64>,
     /// Inner contact.
     pub inner: TractionContact,
     /// Outer contact.
@@ -119,7 +124,8 @@ impl Problem<'_> {
         let delta = len - groove.free_distance;
         let n = dv / len;
         let (sin_a, cos_a) = if groove.inner { (-self.sense * n.x, -n.y) } else { (self.sense * n.x, n.y) };
-        if delta <= 0.0 || sin_a <= 0.0 || cos_a <= 0.0 {
+        // (negated so that a NaN position counts as no contact)
+        if !(delta > 0.0 && sin_a > 0.0 && cos_a > 0.0) {
             return None;
         }
         let hertz = self.g.contact(groove.inner, cos_a).ok()?;
@@ -233,16 +239,34 @@ pub fn axial_traction_equilibrium(
     start: &QuasiStaticSolution,
 ) -> Result<TractionEquilibrium, QuasiStaticError> {
     let fail = |m: String| QuasiStaticError::NoConvergence(m);
-    let g = data.geometry().map_err(|e| fail(e.to_string()))?;
+    let invalid = |m: String| QuasiStaticError::Invalid(m);
+    let g = data.geometry().map_err(|e| invalid(format!("`{}`: {}", e.key, e.message)))?;
+    let dy = &data.dynamics;
+    if !(1..=200).contains(&dy.strips) {
+        return Err(invalid("`dynamics.strips`: use 1 to 200 strips per contact ellipse".into()));
+    }
+    if dy.preload.is_some() && dy.preload_shift.is_none() {
+        return Err(invalid(
+            "`dynamics.preload`: give the shift it makes (`preload_shift`; the component's \
+             `traction_equilibrium` resolves it)"
+                .into(),
+        ));
+    }
     let sense = data.thrust_direction.sense();
     let d = g.ball_diameter;
-    let shift = data.dynamics.preload_shift.map_or(0.0, |l| l.value());
+    let shift = dy.preload_shift.map_or(0.0, |l| l.value());
+    if !(shift.is_finite() && shift.abs() <= g.centre_distance) {
+        return Err(invalid(format!(
+            "`dynamics.preload_shift` must be smaller than the curvature-centre distance A0 = {:.4} mm",
+            g.centre_distance * 1e3
+        )));
+    }
     let groove = |inner: bool| {
         let (free_distance, centre) = groove_centre(&g, inner, sense, shift);
         let f = if inner { g.inner_conformity } else { g.outer_conformity };
         Groove { inner, centre, free_distance, rbar: 2.0 * f * d / (2.0 * f + 1.0) }
     };
-    let (weights, xi) = strip_weights(data.dynamics.strips.max(1));
+    let (weights, xi) = strip_weights(dy.strips);
     let grooves = [groove(true), groove(false)];
     let b0 = start.balls.first().ok_or_else(|| fail("the start has no balls".into()))?;
     let lo = grooves[1].free_distance - g.race_clearance.1;
@@ -286,14 +310,19 @@ pub fn axial_traction_equilibrium(
             pm[c] -= h;
             let rp = problem.residual(&pp).ok_or_else(|| fail("a contact opened".into()))?.0;
             let rm = problem.residual(&pm).ok_or_else(|| fail("a contact opened".into()))?.0;
+            // the step as represented (positions of 3e-2 m round a 1e-13 m step)
+            let h2 = pp[c] - pm[c];
             for k in 0..7 {
-                jac[(k, c)] = (rp[k] - rm[k]) / (2.0 * h) * scale[c];
+                jac[(k, c)] = (rp[k] - rm[k]) / h2 * scale[c];
             }
         }
-        let step = jac
-            .lu()
-            .solve(&DVector::from_column_slice(&r))
-            .ok_or_else(|| fail("singular Jacobian".into()))?;
+        let step = jac.lu().solve(&DVector::from_column_slice(&r)).ok_or_else(|| {
+            fail(
+                "singular Jacobian (a traction law without slope at zero slip, such as `none`, \
+                     leaves the ball's spin and orbit undetermined)"
+                    .into(),
+            )
+        })?;
         // damped step: halve until the residual falls
         let mut lambda = 1.0;
         loop {
@@ -324,7 +353,11 @@ pub fn axial_traction_equilibrium(
     }
     let (_, inner, outer) = problem.residual(&p).expect("evaluated above");
     let [xb, yb, u, ox, oy, oz, wm] = p;
-    let gyroscopic_moment = problem.g.ball_inertia * wm * oy;
+    // J ω_m Ω_y = −s M_g with Harris' signs (the Jones–Harris spin is ω_B (cos β, −s sin β, 0),
+    // ω_B < 0 for a positive shaft speed)
+    let moment_y = problem.g.ball_inertia * wm * oy;
+    let m_ref = (axial_load.abs() / problem.g.ball_count as f64).max(1.0) * 0.5 * d;
+    let spinning = (ox - wm).hypot(oy) > 1e-9 * speed.abs().max(1.0);
     Ok(TractionEquilibrium {
         shaft_speed: speed,
         axial_load,
@@ -332,9 +365,9 @@ pub fn axial_traction_equilibrium(
         ball_centre: [xb, yb],
         orbital_speed: wm,
         ball_angular_velocity: [ox, oy, oz],
-        pitch_angle: if oy == 0.0 { 0.0 } else { (oy / (ox - wm)).atan() },
-        gyroscopic_moment,
-        inner_share: if gyroscopic_moment != 0.0 { inner.moment[2] / gyroscopic_moment } else { 0.0 },
+        pitch_angle: spinning.then(|| -sense * (oy / (ox - wm)).atan()),
+        gyroscopic_moment: -sense * moment_y,
+        inner_share: (moment_y.abs() > 1e-9 * m_ref).then(|| inner.moment[2] / moment_y),
         inner,
         outer,
         residual: res,
