@@ -38,10 +38,25 @@ fn channel(model: &Model, name: &str) -> usize {
     model.channels().iter().position(|c| c.name == name).unwrap_or_else(|| panic!("no channel {name}"))
 }
 
-/// Mean over the last half of a run of per-ball signals: (Q_i, Q_o, α_i, α_o, cage speed).
-fn steady_state(loaded: &LoadedScene) -> [f64; 5] {
+/// Integrate a scene and hand `f` the named channels at every 0.1 ms sample of its last half.
+fn second_half(loaded: &LoadedScene, names: &[String], mut f: impl FnMut(&[f64])) {
     let model = loaded.build().unwrap();
     let chans = model.channels();
+    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
+    drop(model);
+    let t_end = loaded.scene.simulation.duration.value();
+    let mut out = vec![0.0; sel.len()];
+    let mut buf = Vec::new();
+    common::integrate(loaded, 1e-4, |t, y, m| {
+        if t >= 0.5 * t_end {
+            m.read_channels(t, y, &sel, &mut out, &mut buf);
+            f(&out);
+        }
+    });
+}
+
+/// Mean over the last half of a run of per-ball signals: (Q_i, Q_o, α_i, α_o, cage speed).
+fn steady_state(loaded: &LoadedScene) -> [f64; 5] {
     let mut names: Vec<String> = Vec::new();
     for j in 0..Z {
         names.push(format!("left.inner_race.ball{j}.load"));
@@ -50,18 +65,9 @@ fn steady_state(loaded: &LoadedScene) -> [f64; 5] {
         names.push(format!("left.outer_race.ball{j}.contact_angle"));
     }
     names.push("left.land.cage_speed".into());
-    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
-    drop(model);
-    let t_end = loaded.scene.simulation.duration.value();
     let mut sums = [0.0; 5];
     let mut count = 0.0;
-    let mut out = vec![0.0; sel.len()];
-    let mut buf = Vec::new();
-    common::integrate(loaded, 1e-4, |t, y, m| {
-        if t < 0.5 * t_end {
-            return;
-        }
-        m.read_channels(t, y, &sel, &mut out, &mut buf);
+    second_half(loaded, &names, |out| {
         for j in 0..Z {
             for k in 0..4 {
                 sums[k] += out[4 * j + k] / Z as f64;
@@ -514,25 +520,14 @@ fn traction_equilibrium(loaded: &LoadedScene, rpm: f64) -> TractionEquilibrium {
 /// Mean over the last half of a run of ball 0's absolute angular velocity, resolved in its
 /// (axial, radial, tangential) axes, and of its orbital speed.
 fn ball_spin(loaded: &LoadedScene) -> ([f64; 3], f64) {
-    let model = loaded.build().unwrap();
-    let chans = model.channels();
     let names: Vec<String> = ["position.y", "position.z", "velocity.y", "velocity.z"]
         .iter()
         .chain(&["orientation.w", "orientation.x", "orientation.y", "orientation.z"])
         .chain(&["angular_velocity.x", "angular_velocity.y", "angular_velocity.z"])
         .map(|c| format!("left_ball0.{c}"))
         .collect();
-    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
-    drop(model);
-    let t_end = loaded.scene.simulation.duration.value();
     let (mut sum, mut orbit, mut count) = ([0.0; 3], 0.0, 0.0);
-    let mut o = vec![0.0; sel.len()];
-    let mut buf = Vec::new();
-    common::integrate(loaded, 1e-4, |t, y, m| {
-        if t < 0.5 * t_end {
-            return;
-        }
-        m.read_channels(t, y, &sel, &mut o, &mut buf);
+    second_half(loaded, &names, |o| {
         let (py, pz, vy, vz) = (o[0], o[1], o[2], o[3]);
         let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(o[4], o[5], o[6], o[7]));
         // the angular-velocity channels are in the ball's body axes
@@ -551,8 +546,8 @@ fn ball_spin(loaded: &LoadedScene) -> ([f64; 3], f64) {
 /// The reference that shares the dynamic model's assumptions: the steady state of a ball under
 /// pure axial load solved directly, with its friction from the scene's traction law and no
 /// raceway-control hypothesis (`raceway_bearing::traction_equilibrium`, written apart from the
-/// dynamic elements). The dynamic steady state (60 ms, mean over the last 30 ms: the spin axis settles in ~30 ms)
-/// reproduces it at
+/// dynamic elements). The dynamic steady state (60 ms, mean over the last 30 ms: the spin axis
+/// takes ~30 ms to settle) reproduces it at
 /// 5400 and 10000 rpm: contact angles within 0.02° (the issue asks 0.3° of its reference), loads
 /// within 0.2 %, cage speed within 0.3 % (the solution leaves the cage's drag out), the ball's
 /// angular velocity within 1 % and its spin-axis pitch within 0.3°. The same solution says how
