@@ -295,11 +295,13 @@ impl BallBearingComponent {
                 ));
             }
         };
+        // a force preload is resolved to its shift once, for the start and the solution alike
+        let shift = self.preload_shift()?;
         let mut dy = dy.clone();
-        dy.preload_shift = Some(Length::si(self.preload_shift()?));
+        dy.preload_shift = Some(Length::si(shift));
         dy.preload = None;
         let start = self
-            .jones_harris()?
+            .jones_harris_shifted(shift)?
             .solve(&op)
             .map_err(|e| err("quasistatic", format!("the Jones–Harris start failed: {e}")))?;
         axial_traction_equilibrium(&self.bearing_data(&dy), speed, axial, &start)
