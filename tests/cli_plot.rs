@@ -136,8 +136,8 @@ fn mistakes_are_clear_errors() {
     let e = String::from_utf8_lossy(&out.stderr);
     assert!(e.contains("index.json") && !e.contains("panicked"), "{e}");
 
-    // Nothing asked for: a usage error from the argument parser.
+    // Nothing asked for: a usage error from the argument parser (exit 1: 2 is a failed run).
     let out = plot(dir, &[]);
-    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--orbit"));
 }

@@ -86,7 +86,8 @@ fn element_defined_in_a_test_is_loaded_by_its_tag() {
     let s = common::load(&scene(""));
     let dir = tempfile::tempdir().unwrap();
     let summary =
-        run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None }).unwrap();
+        run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None, stop: None })
+            .unwrap();
     assert_eq!(summary.status, "completed");
     let (rows, cols, data) = read_npy(&dir.path().join("channels.npy")).unwrap();
     assert_eq!((rows, cols), (201, 3), "samples at 100 Hz over 2 s plus t = 0; time + 2 channels");
@@ -108,8 +109,9 @@ fn element_defined_in_a_test_is_loaded_by_its_tag() {
 fn a_nan_stops_the_run_and_keeps_the_record() {
     let s = common::load(&scene("poison_after = \"0.5 s\""));
     let dir = tempfile::tempdir().unwrap();
-    let err = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None })
-        .unwrap_err();
+    let err =
+        run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None, stop: None })
+            .unwrap_err();
     let RunError::Solver { message, t, .. } = &err else { panic!("expected a solver failure, got {err}") };
     assert!(message.contains("puck.velocity.x") && message.contains("not finite"), "{message}");
     assert!((0.4..=0.6).contains(t), "failed at t = {t}");
@@ -128,8 +130,9 @@ fn a_blow_up_names_the_entry_and_its_limit() {
     let text = scene("") + push;
     let s = LoadedScene::from_str(&text, "blow.toml", Default::default(), &[]).unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let err = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None })
-        .unwrap_err();
+    let err =
+        run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None, stop: None })
+            .unwrap_err();
     let msg = err.to_string();
     // v = F t/m reaches the default 1e4 m/s limit at t ≈ 0.02 s; position stays small.
     assert!(
@@ -146,8 +149,9 @@ fn a_step_below_the_floor_stops_the_run() {
         + "\n[[element]]\ntype = \"spring_damper\"\na = \"ground\"\nb = \"puck\"\nstiffness = { x = \"1e12 N/m\" }\n";
     let s = common::load(&text);
     let dir = tempfile::tempdir().unwrap();
-    let msg = run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None })
-        .unwrap_err()
-        .to_string();
+    let msg =
+        run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None, stop: None })
+            .unwrap_err()
+            .to_string();
     assert!(msg.contains("below the floor") && msg.contains("puck."), "{msg}");
 }

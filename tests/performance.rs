@@ -68,8 +68,11 @@ fn load(sets: &[&str]) -> LoadedScene {
 
 fn run(dir: &Path, sets: &[&str]) -> RunData {
     let scene = load(sets);
-    let s = sim::run(&scene, RunOptions { out_dir: dir.to_path_buf(), duration: Some(0.05), progress: None })
-        .unwrap_or_else(|e| panic!("{e}"));
+    let s = sim::run(
+        &scene,
+        RunOptions { out_dir: dir.to_path_buf(), duration: Some(0.05), progress: None, stop: None },
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     eprintln!("measured: {sets:?}: {} steps, {} rejected", s.solver.steps, s.solver.rejected);
     RunData::open(dir).unwrap()
 }

@@ -576,7 +576,12 @@ fn a_run_can_start_from_the_static_equilibrium() {
         let dir = tempfile::tempdir().unwrap();
         raceway_core::sim::run(
             &s,
-            raceway_core::sim::RunOptions { out_dir: dir.path().into(), duration: None, progress: None },
+            raceway_core::sim::RunOptions {
+                out_dir: dir.path().into(),
+                duration: None,
+                progress: None,
+                stop: None,
+            },
         )
         .unwrap();
         let (rows, cols, data) = raceway_core::record::read_npy(&dir.path().join("channels.npy")).unwrap();

@@ -844,8 +844,10 @@ fn unknown_output_channel_lists_channels() {
         let text = base_with("rate = \"1 kHz\"", &format!("rate = \"1 kHz\"\nchannels = [\"{channel}\"]"));
         let scene = load(&text, &[]).expect("loads");
         let dir = tempfile::tempdir().expect("tempdir");
-        let result =
-            run(&scene, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None });
+        let result = run(
+            &scene,
+            RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None, stop: None },
+        );
         match result {
             Err(RunError::Scene(e)) => {
                 assert!(e.key.starts_with("output.channels"), "key of {e:?}");
@@ -865,9 +867,11 @@ fn unknown_output_channel_lists_channels() {
         base_with("rate = \"1 kHz\"", "rate = \"1 kHz\"\nchannels = [\"disk.position\", \"shaft.force.y\"]");
     let scene = load(&text, &[]).expect("loads");
     let dir = tempfile::tempdir().expect("tempdir");
-    let summary =
-        run(&scene, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None })
-            .expect("runs");
+    let summary = run(
+        &scene,
+        RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None, stop: None },
+    )
+    .expect("runs");
     assert_eq!(summary.channels, 4);
 }
 

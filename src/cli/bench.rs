@@ -120,7 +120,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         None => None,
     };
     let dir = std::env::temp_dir().join(format!("raceway-bench-{}", std::process::id()));
-    let result = sim::run(&loaded, RunOptions { out_dir: dir.clone(), duration, progress: None });
+    let result = sim::run(&loaded, RunOptions { out_dir: dir.clone(), duration, progress: None, stop: None });
     let _ = std::fs::remove_dir_all(&dir);
     let s = match result {
         Ok(s) => s,

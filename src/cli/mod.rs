@@ -6,13 +6,14 @@ pub mod bench;
 pub mod plot;
 pub mod quasistatic;
 pub mod report;
+pub mod signals;
 pub mod sweep;
 
 use anyhow::{Context as _, Result, bail};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use raceway_core::scene::{LoadedScene, Override};
-use raceway_core::sim::{self, Progress, RunOptions};
+use raceway_core::sim::{self, Progress, ResumeOptions, RunError, RunOptions, RunSummary};
 use raceway_core::units::Time;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -42,9 +43,15 @@ enum Command {
     /// Integrate a scene in time and record its outputs.
     ///
     /// Writes DIR/channels.npy (rows = samples, column 0 = time; numpy.load reads it),
-    /// DIR/index.json (the name and unit of every column) and DIR/summary.json (scene,
-    /// options, solver statistics, wall time, status). If the run fails, everything recorded
-    /// up to the failure is kept and the exit code is 2.
+    /// DIR/index.json (the name and unit of every column), DIR/scene.toml (the scene as it ran,
+    /// after every override: `raceway run DIR/scene.toml` repeats the run) and DIR/summary.json
+    /// (scene, options, solver statistics, wall time, status: running, completed, failed or
+    /// interrupted). The folder is locked for the run; an earlier run's outputs there are
+    /// removed. A checkpoint (DIR/checkpoint.bin) is written every `output.checkpoint` of wall
+    /// time and on SIGTERM/SIGINT; `raceway resume DIR` continues from it.
+    ///
+    /// Exit codes: 0 completed; 1 a scene or usage error (nothing run); 2 the run failed
+    /// (everything recorded up to the failure is kept); 3 interrupted (resumable).
     Run {
         /// Scene file (TOML).
         scene: PathBuf,
@@ -52,7 +59,7 @@ enum Command {
         #[arg(long, short)]
         out: PathBuf,
         /// Simulated time, overriding the scene's `simulation.duration`, e.g. "0.2 s".
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         duration: Option<String>,
         /// Override a scene value: `--set simulation.rtol=1e-9`, `--set disk.mass="3 kg"`,
         /// `--set component.0.mass=3kg`. Repeatable.
@@ -62,6 +69,20 @@ enum Command {
         #[arg(long, short)]
         quiet: bool,
         /// Do not write DIR/report.html (see `raceway report`) after the run.
+        #[arg(long)]
+        no_report: bool,
+    },
+    /// Continue a run that was killed, interrupted (SIGTERM, SIGINT) or stopped by a full disk,
+    /// from its last checkpoint (or from its start if it wrote none). The records are bit for
+    /// bit those of an uninterrupted run. A completed run is left as it is. Exit codes as for
+    /// `run`.
+    Resume {
+        /// Run directory (the --out of `raceway run`).
+        dir: PathBuf,
+        /// No progress bar.
+        #[arg(long, short)]
+        quiet: bool,
+        /// Do not write DIR/report.html after the run.
         #[arg(long)]
         no_report: bool,
     },
@@ -252,25 +273,13 @@ pub fn load_scene(path: &std::path::Path, set: &[String]) -> Result<LoadedScene>
     LoadedScene::from_file(path, &overrides).map_err(|e| anyhow::anyhow!("{e}"))
 }
 
-fn run(
-    scene: PathBuf,
-    out: PathBuf,
-    duration: Option<String>,
-    set: Vec<String>,
-    quiet: bool,
-    no_report: bool,
-) -> Result<ExitCode> {
-    let loaded = load_scene(&scene, &set)?;
-    let duration = match duration {
-        Some(d) => {
-            let t = Time::parse(&d).map_err(|e| anyhow::anyhow!("--duration: {e}"))?;
-            if t.value() <= 0.0 {
-                bail!("--duration must be positive");
-            }
-            Some(t.value())
-        }
-        None => None,
-    };
+/// A run failed (exit code 2).
+const EXIT_FAILED: u8 = 2;
+/// A run was interrupted and can be resumed (exit code 3).
+const EXIT_INTERRUPTED: u8 = 3;
+
+/// A progress bar on stderr when it is a terminal (hidden otherwise or when `quiet`).
+fn run_progress_bar(quiet: bool) -> ProgressBar {
     let show = !quiet && std::io::stderr().is_terminal();
     let bar = ProgressBar::with_draw_target(
         Some(10_000),
@@ -283,12 +292,20 @@ fn run(
         .expect("valid template")
         .progress_chars("=> "),
     );
-    let mut cb = |p: Progress| {
-        bar.set_position((p.t / p.t_end * 10_000.0) as u64);
-        bar.set_message(format!("t = {:.4} / {:.4} s  steps {}", p.t, p.t_end, p.stats.steps));
-    };
-    let result = sim::run(&loaded, RunOptions { out_dir: out.clone(), duration, progress: Some(&mut cb) });
-    bar.finish_and_clear();
+    bar
+}
+
+fn show_progress(bar: &ProgressBar, p: Progress) {
+    bar.set_position((p.t / p.t_end * 10_000.0) as u64);
+    bar.set_message(format!("t = {:.4} / {:.4} s  steps {}", p.t, p.t_end, p.stats.steps));
+}
+
+/// The message and exit code of a run's ending; the report after a completed run.
+fn conclude_run(
+    result: Result<RunSummary, RunError>,
+    out: &std::path::Path,
+    no_report: bool,
+) -> Result<ExitCode> {
     match result {
         Ok(s) => {
             eprintln!(
@@ -304,29 +321,82 @@ fn run(
             );
             if !no_report {
                 // A report that cannot be drawn does not fail the run: its data are written.
-                match crate::report::write_report(&out) {
+                match crate::report::write_report(out) {
                     Ok(r) => eprintln!("report: {}", r.html.display()),
                     Err(e) => eprintln!("warning: no report: {e:#}"),
                 }
             }
             Ok(ExitCode::SUCCESS)
         }
-        Err(e @ sim::RunError::Solver { .. }) => {
+        Err(e @ (RunError::Solver { .. } | RunError::Output { .. } | RunError::Io { .. })) => {
             eprintln!("error: the run failed: {e}");
-            Ok(ExitCode::from(2))
+            Ok(ExitCode::from(EXIT_FAILED))
         }
-        Err(sim::RunError::Scene(e)) => bail!("{e}"),
-        Err(e) => Err(e).with_context(|| format!("cannot run {}", scene.display())),
+        Err(e @ RunError::Interrupted { .. }) => {
+            eprintln!("{e}");
+            Ok(ExitCode::from(EXIT_INTERRUPTED))
+        }
+        Err(e) => bail!("{e}"),
     }
 }
 
-/// Entry point of the binary.
+fn run(
+    scene: PathBuf,
+    out: PathBuf,
+    duration: Option<String>,
+    set: Vec<String>,
+    quiet: bool,
+    no_report: bool,
+) -> Result<ExitCode> {
+    let loaded = load_scene(&scene, &set)?;
+    let duration = match duration {
+        Some(d) => {
+            let t = Time::parse(&d).map_err(|e| anyhow::anyhow!("--duration: {e}"))?;
+            if !(t.value() > 0.0 && t.value().is_finite()) {
+                bail!("--duration {d:?}: the simulated time must be positive, e.g. --duration \"0.2 s\"");
+            }
+            Some(t.value())
+        }
+        None => None,
+    };
+    let bar = run_progress_bar(quiet);
+    let mut cb = |p: Progress| show_progress(&bar, p);
+    let options = RunOptions {
+        out_dir: out.clone(),
+        duration,
+        progress: Some(&mut cb),
+        stop: Some(signals::stop_flag()),
+    };
+    let result = sim::run(&loaded, options);
+    bar.finish_and_clear();
+    conclude_run(result, &out, no_report).with_context(|| format!("cannot run {}", scene.display()))
+}
+
+fn resume(dir: PathBuf, quiet: bool, no_report: bool) -> Result<ExitCode> {
+    let bar = run_progress_bar(quiet);
+    let mut cb = |p: Progress| show_progress(&bar, p);
+    let result =
+        sim::resume(&dir, ResumeOptions { progress: Some(&mut cb), stop: Some(signals::stop_flag()) });
+    bar.finish_and_clear();
+    conclude_run(result, &dir, no_report).with_context(|| format!("cannot resume {}", dir.display()))
+}
+
+/// Entry point of the binary. Exit codes: 0 success; 1 a scene or usage error; 2 a failed
+/// run; 3 an interrupted run (see `raceway run --help`).
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            // help and version are answers, not mistakes; usage errors are 1 (2 is a failed run)
+            return if e.use_stderr() { ExitCode::FAILURE } else { ExitCode::SUCCESS };
+        }
+    };
     let r = match cli.command {
         Command::Run { scene, out, duration, set, quiet, no_report } => {
             run(scene, out, duration, set, quiet, no_report)
         }
+        Command::Resume { dir, quiet, no_report } => resume(dir, quiet, no_report),
         Command::Modal { scene, speed, modes, json, out, set } => {
             analyses::modal(&scene, &speed, modes, json, out.as_deref(), &set).map(|_| ExitCode::SUCCESS)
         }

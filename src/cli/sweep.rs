@@ -52,6 +52,10 @@ pub struct SweepArgs {
     /// Output directory (created if missing).
     #[arg(long, short)]
     pub out: PathBuf,
+    /// Continue the sweep already in --out (same scene, grid and options): completed cases are
+    /// kept, interrupted or killed ones resume from their checkpoints, the rest run.
+    #[arg(long)]
+    pub resume: bool,
     /// No progress bar and no line per case.
     #[arg(long, short)]
     pub quiet: bool,
@@ -187,11 +191,34 @@ pub fn sweep(args: &SweepArgs) -> Result<ExitCode> {
     let report = |e: Event| reporter.event(e);
     let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let threads = if jobs == 1 { "1 thread".to_string() } else { format!("{jobs} threads") };
-    let result =
-        sweep::run(&planned, &RunConfig { out: args.out.clone(), jobs: Some(jobs), shard, report: &report });
+    let config = RunConfig {
+        out: args.out.clone(),
+        jobs: Some(jobs),
+        shard,
+        resume: args.resume,
+        stop: Some(super::signals::stop_flag()),
+        report: &report,
+    };
+    let result = sweep::run(&planned, &config);
     reporter.finish();
     let outcome = result?;
     let wall = started.elapsed().as_secs_f64();
+    if args.resume {
+        eprintln!(
+            "resumed the sweep in {}: {} cases kept as completed, {} continued from their checkpoints, {} run from the start",
+            args.out.display(),
+            outcome.kept,
+            outcome.resumed,
+            outcome.started
+        );
+    }
+    if outcome.interrupted > 0 {
+        eprintln!(
+            "interrupted: {} of the {} cases are unfinished (their checkpoints are kept); continue with the same command and --resume",
+            outcome.interrupted, outcome.cases
+        );
+        return Ok(ExitCode::from(3));
+    }
     let grid = std::iter::once(format!("{} speeds", plan.speeds_rpm.len()))
         .chain(plan.varies.iter().map(|v| format!("{} {}", v.values.len(), v.key)))
         .collect::<Vec<_>>()

@@ -262,7 +262,11 @@ mod tests {
     use super::*;
 
     fn write_run(dir: &Path, names: &[(&str, &str)], rows: &[Vec<f64>]) {
-        let mut w = raceway_core::record::NpyWriter::create(&dir.join("channels.npy"), names.len()).unwrap();
+        let mut w = raceway_core::record::NpyWriter::create(
+            std::fs::File::create(dir.join("channels.npy")).unwrap(),
+            names.len(),
+        )
+        .unwrap();
         for r in rows {
             w.push(r).unwrap();
         }

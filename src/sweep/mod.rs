@@ -182,12 +182,17 @@ pub struct RunConfig<'a> {
     pub jobs: Option<usize>,
     /// Only the cases of this shard (writes `shard.json` instead of the sweep's files).
     pub shard: Option<Shard>,
+    /// Continue the sweep in `out` (the same plan): completed cases are kept, interrupted or
+    /// killed ones resume from their checkpoints, the others run.
+    pub resume: bool,
+    /// Stop request (SIGTERM, SIGINT): running cases checkpoint and stop, no new case starts.
+    pub stop: Option<&'a AtomicBool>,
     /// Called from the worker threads.
     pub report: &'a (dyn Fn(Event) + Sync),
 }
 
 /// The result of a run or a merge.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Outcome {
     /// Cases run (or merged).
     pub cases: usize,
@@ -195,6 +200,14 @@ pub struct Outcome {
     pub failed: Vec<(usize, String, String)>,
     /// Files written in the output directory (not counting `cases/`).
     pub files: Vec<String>,
+    /// Cases a resumed sweep found completed and kept.
+    pub kept: usize,
+    /// Cases continued from a checkpoint (or from the start of their interrupted run).
+    pub resumed: usize,
+    /// Cases integrated from t = 0 by this run.
+    pub started: usize,
+    /// Cases left unfinished by a stop request; the sweep's files are not written.
+    pub interrupted: usize,
 }
 
 /// The numbering of cases, as `sweep.json` states it.
@@ -418,44 +431,107 @@ fn spectrum_csv(plan: &Plan, a: &Analysis) -> String {
     s
 }
 
-/// Runs one case into `DIR/cases/<dir>`; a scene or I/O error is an `Err`, a failed integration
-/// an outcome.
-fn run_case(
-    sweep: &Sweep,
-    case: &Case,
-    cases_dir: &Path,
-    report: &(dyn Fn(Event) + Sync),
-) -> Result<CaseOutcome> {
-    let dir = cases_dir.join(&case.dir);
-    if dir.exists() {
-        std::fs::remove_dir_all(&dir).map_err(io_err(&dir))?; // no stale files of an earlier sweep
+/// How a case was (or will be) run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Start {
+    /// completed earlier: kept
+    Kept,
+    /// interrupted or killed earlier: resumed
+    Resumed,
+    /// run from t = 0
+    Started,
+}
+
+/// How a case ended and how it was run, or the error that stops the sweep.
+type CaseResult = Result<(CaseOutcome, Start)>;
+
+/// Whether an earlier run of a case can be kept or resumed (`--resume`).
+fn earlier(dir: &Path) -> Option<Start> {
+    let summary = sim::read_summary(dir).ok()?;
+    match summary.status.as_str() {
+        // a case killed between its run and its spectrum is resumed, which only adds that
+        "completed" => Some(if dir.join("spectrum.csv").exists() { Start::Kept } else { Start::Resumed }),
+        _ if summary.resumable => Some(Start::Resumed),
+        _ => None,
     }
-    let loaded = sweep.load_case(case)?;
+}
+
+/// Runs one case into `DIR/cases/<dir>`; a scene or I/O error is an `Err`, a failed integration
+/// an outcome. With `resume`, a completed case is kept and an interrupted one continued.
+fn run_case(sweep: &Sweep, case: &Case, cases_dir: &Path, config: &RunConfig) -> CaseResult {
+    let dir = cases_dir.join(&case.dir);
+    let how = if config.resume { earlier(&dir).unwrap_or(Start::Started) } else { Start::Started };
     let mut progress = |p: sim::Progress| {
-        report(Event::Progress {
+        (config.report)(Event::Progress {
             case: case.index,
             fraction: if p.t_end > 0.0 { p.t / p.t_end } else { 1.0 },
         })
     };
-    let result =
-        sim::run(&loaded, RunOptions { out_dir: dir.clone(), duration: None, progress: Some(&mut progress) });
+    let result = match how {
+        Start::Kept => Ok(sim::read_summary(&dir).map_err(anyhow::Error::msg)?),
+        Start::Resumed => {
+            sim::resume(&dir, sim::ResumeOptions { progress: Some(&mut progress), stop: config.stop })
+        }
+        Start::Started => {
+            if dir.exists() {
+                std::fs::remove_dir_all(&dir).map_err(io_err(&dir))?; // no stale files of an earlier sweep
+            }
+            let loaded = sweep.load_case(case)?;
+            sim::run(
+                &loaded,
+                RunOptions {
+                    out_dir: dir.clone(),
+                    duration: None,
+                    progress: Some(&mut progress),
+                    stop: config.stop,
+                },
+            )
+        }
+    };
     let (summary, message) = match result {
         Ok(s) => (s, None),
         Err(RunError::Solver { message, summary, .. }) => (*summary, Some(message)),
+        Err(RunError::Interrupted { summary, .. }) => (*summary, None),
         Err(e) => bail!("case {} ({}): {e}", case.index, case.label),
     };
-    if message.is_none() {
+    if summary.status == "completed" && how != Start::Kept {
         let a = analyse(&dir, &analysed_names(&sweep.plan))
             .with_context(|| format!("case {} ({})", case.index, case.label))?;
         write_atomic(&dir.join("spectrum.csv"), spectrum_csv(&sweep.plan, &a).as_bytes())?;
     }
-    Ok(CaseOutcome {
+    let outcome = CaseOutcome {
         status: summary.status,
         message,
         t_reached: summary.t_reached,
         wall_time_s: summary.wall_time_s,
         steps: summary.solver.steps,
-    })
+    };
+    Ok((outcome, how))
+}
+
+/// `plan.json`: the plan a sweep folder was started with, written first, so that `--resume`
+/// can tell the same sweep from another.
+const PLAN_FILE: &str = "plan.json";
+
+/// Check (resume) or write (fresh) the plan of the sweep in `out`. Resuming a folder that holds
+/// no sweep yet starts it (so a batch script can always pass `--resume`).
+fn claim_folder(out: &Path, plan: &Plan, resume: bool) -> Result<()> {
+    let path = out.join(PLAN_FILE);
+    if resume && path.exists() {
+        let text =
+            std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+        let earlier: Plan =
+            serde_json::from_str(&text).with_context(|| format!("{} is not a sweep plan", path.display()))?;
+        if &earlier != plan {
+            bail!(
+                "--resume: {} holds another sweep: {}; give the same scene, grid and options, or another --out",
+                out.display(),
+                first_difference(&earlier, plan)
+            );
+        }
+        return Ok(());
+    }
+    write_atomic(&path, (serde_json::to_string_pretty(plan)? + "\n").as_bytes())
 }
 
 /// `shard.json`: the plan and which shard this is.
@@ -470,6 +546,32 @@ struct ShardInfo {
     index: usize,
     count: usize,
     cases: Vec<usize>,
+    /// Whether every case of the shard has ended (written at the start as false, so a killed
+    /// shard says so to `merge`).
+    #[serde(default = "finished_default")]
+    finished: bool,
+    /// How each case stands, by index: `pending`, `completed`, `failed`, `interrupted`.
+    #[serde(default)]
+    status: BTreeMap<usize, String>,
+}
+
+/// shard.json files written before `finished` existed were written at the end.
+fn finished_default() -> bool {
+    true
+}
+
+fn write_shard_file(out: &Path, plan: &Plan, s: Shard, status: &BTreeMap<usize, String>) -> Result<()> {
+    let file = ShardFile {
+        shard: ShardInfo {
+            index: s.index,
+            count: s.count,
+            cases: status.keys().copied().collect(),
+            finished: status.values().all(|v| v == "completed" || v == "failed"),
+            status: status.clone(),
+        },
+        sweep: plan.clone(),
+    };
+    write_atomic(&out.join("shard.json"), (serde_json::to_string_pretty(&file)? + "\n").as_bytes())
 }
 
 /// Runs the cases of a planned sweep (all, or one shard's) in parallel, then assembles the
@@ -482,7 +584,6 @@ struct ShardInfo {
 pub fn run(sweep: &Sweep, config: &RunConfig) -> Result<Outcome> {
     let plan = &sweep.plan;
     let cases_dir = config.out.join("cases");
-    std::fs::create_dir_all(&cases_dir).with_context(|| format!("cannot create {}", cases_dir.display()))?;
     let selected: Vec<&Case> =
         plan.cases.iter().filter(|c| config.shard.is_none_or(|s| s.holds(c.index))).collect();
     if selected.is_empty() {
@@ -501,11 +602,19 @@ pub fn run(sweep: &Sweep, config: &RunConfig) -> Result<Outcome> {
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
+    std::fs::create_dir_all(&cases_dir).with_context(|| format!("cannot create {}", cases_dir.display()))?;
+    claim_folder(&config.out, plan, config.resume)?;
+    let status: std::sync::Mutex<BTreeMap<usize, String>> =
+        std::sync::Mutex::new(selected.iter().map(|c| (c.index, "pending".to_string())).collect());
+    if let Some(s) = config.shard {
+        write_shard_file(&config.out, plan, s, &status.lock().unwrap_or_else(|e| e.into_inner()))?;
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
         .map_err(|e| anyhow::anyhow!("cannot start {jobs} worker threads: {e}"))?;
     let (abort, done, total) = (AtomicBool::new(false), AtomicUsize::new(0), selected.len());
+    let stopped = || config.stop.is_some_and(|s| s.load(Ordering::Relaxed));
     // The workers take the cases from one queue, the fastest speeds first: the cost of a case
     // grows with its speed (more steps per simulated second), and starting the long ones first
     // keeps a short one, not a long one, for the end, when the other workers are idle. Each
@@ -515,22 +624,32 @@ pub fn run(sweep: &Sweep, config: &RunConfig) -> Result<Outcome> {
         selected[b].speed_rpm.abs().total_cmp(&selected[a].speed_rpm.abs()).then(a.cmp(&b))
     });
     let next = AtomicUsize::new(0);
-    let slots: Vec<std::sync::Mutex<Option<Result<CaseOutcome>>>> =
+    let slots: Vec<std::sync::Mutex<Option<CaseResult>>> =
         (0..selected.len()).map(|_| std::sync::Mutex::new(None)).collect();
+    let shard_file_error: std::sync::Mutex<Option<anyhow::Error>> = std::sync::Mutex::new(None);
     pool.scope(|scope| {
         for _ in 0..jobs.min(selected.len()) {
             scope.spawn(|_| {
                 loop {
                     let k = next.fetch_add(1, Ordering::Relaxed);
-                    if k >= queue.len() || abort.load(Ordering::Relaxed) {
+                    if k >= queue.len() || abort.load(Ordering::Relaxed) || stopped() {
                         break;
                     }
                     let case = selected[queue[k]];
-                    let r = run_case(sweep, case, &cases_dir, config.report);
+                    let r = run_case(sweep, case, &cases_dir, config);
                     match &r {
-                        Ok(outcome) => {
-                            let done = done.fetch_add(1, Ordering::Relaxed) + 1;
-                            (config.report)(Event::Finished { case, outcome, done, total });
+                        Ok((outcome, _)) => {
+                            if outcome.status != "interrupted" {
+                                let done = done.fetch_add(1, Ordering::Relaxed) + 1;
+                                (config.report)(Event::Finished { case, outcome, done, total });
+                            }
+                            let mut st = status.lock().unwrap_or_else(|e| e.into_inner());
+                            st.insert(case.index, outcome.status.clone());
+                            if let Some(s) = config.shard
+                                && let Err(e) = write_shard_file(&config.out, plan, s, &st)
+                            {
+                                *shard_file_error.lock().unwrap_or_else(|e| e.into_inner()) = Some(e);
+                            }
                         }
                         Err(_) => abort.store(true, Ordering::Relaxed),
                     }
@@ -539,39 +658,42 @@ pub fn run(sweep: &Sweep, config: &RunConfig) -> Result<Outcome> {
             });
         }
     });
-    let results: Vec<Option<Result<CaseOutcome>>> =
+    if let Some(e) = shard_file_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
+        return Err(e);
+    }
+    let results: Vec<Option<CaseResult>> =
         slots.into_iter().map(|m| m.into_inner().unwrap_or_else(|e| e.into_inner())).collect();
     // the first error by index, whatever finished first
-    let mut failed = Vec::new();
+    let mut outcome = Outcome { cases: selected.len(), ..Outcome::default() };
     for (case, r) in selected.iter().zip(results) {
         match r {
             Some(Err(e)) => return Err(e),
-            Some(Ok(o)) if o.status != "completed" => {
-                failed.push((case.index, case.label.clone(), o.message.unwrap_or_default()))
+            Some(Ok((o, how))) => {
+                match how {
+                    Start::Kept => outcome.kept += 1,
+                    Start::Resumed => outcome.resumed += 1,
+                    Start::Started => outcome.started += 1,
+                }
+                match o.status.as_str() {
+                    "completed" => {}
+                    "interrupted" => outcome.interrupted += 1,
+                    _ => outcome.failed.push((case.index, case.label.clone(), o.message.unwrap_or_default())),
+                }
             }
-            _ => {}
+            None => outcome.interrupted += 1, // never started: the stop came first
         }
+    }
+    if outcome.interrupted > 0 {
+        return Ok(outcome);
     }
     if abort.load(Ordering::Relaxed) {
         bail!("the sweep stopped early"); // unreachable: an abort always leaves an error above
     }
-    let files = match config.shard {
-        Some(s) => {
-            let file = ShardFile {
-                shard: ShardInfo {
-                    index: s.index,
-                    count: s.count,
-                    cases: selected.iter().map(|c| c.index).collect(),
-                },
-                sweep: plan.clone(),
-            };
-            let text = serde_json::to_string_pretty(&file)? + "\n";
-            write_atomic(&config.out.join("shard.json"), text.as_bytes())?;
-            vec!["shard.json".to_string()]
-        }
+    outcome.files = match config.shard {
+        Some(_) => vec!["shard.json".to_string()],
         None => assemble(&config.out, plan)?.files,
     };
-    Ok(Outcome { cases: selected.len(), failed, files })
+    Ok(outcome)
 }
 
 /// One case read back for the assembly.
@@ -730,7 +852,12 @@ pub fn assemble(out: &Path, plan: &Plan) -> Result<Outcome> {
         .min_by(|x, y| (x.samples as f64 / x.rate).total_cmp(&(y.samples as f64 / y.rate)));
     let Some(shortest) = shortest else {
         eprintln!("warning: no case completed, so there is no waterfall");
-        return Ok(Outcome { cases: plan.cases.len(), failed: failures(plan, &analysed), files });
+        return Ok(Outcome {
+            cases: plan.cases.len(),
+            failed: failures(plan, &analysed),
+            files,
+            ..Outcome::default()
+        });
     };
     let grid = shortest.spectra[w].frequencies.clone();
     let rows: Vec<Vec<f64>> = analysed
@@ -770,7 +897,7 @@ pub fn assemble(out: &Path, plan: &Plan) -> Result<Outcome> {
         .collect();
     waterfall::save(&out.join("waterfall.png"), &wf.name, &wf.unit, &grid, &panels)?;
     files.push("waterfall.png".to_string());
-    Ok(Outcome { cases: plan.cases.len(), failed: failures(plan, &analysed), files })
+    Ok(Outcome { cases: plan.cases.len(), failed: failures(plan, &analysed), files, ..Outcome::default() })
 }
 
 fn failures(plan: &Plan, analysed: &[Assembled]) -> Vec<(usize, String, String)> {
@@ -804,6 +931,9 @@ fn copy_dir(from: &Path, to: &Path) -> Result<()> {
     for entry in std::fs::read_dir(from).map_err(io_err(from))? {
         let entry = entry.map_err(io_err(from))?;
         let (src, dst) = (entry.path(), to.join(entry.file_name()));
+        if entry.file_name().to_string_lossy().starts_with(".raceway.") {
+            continue; // a run folder's lock belongs to that folder
+        }
         if entry.file_type().map_err(io_err(&src))?.is_dir() {
             copy_dir(&src, &dst)?;
         } else {
@@ -916,6 +1046,28 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<Outcome> {
             to_run.iter().map(|k| format!("{k}/{n}")).collect::<Vec<_>>().join(", ")
         );
     }
+    for (d, s) in &shards {
+        if !s.shard.finished {
+            let open: Vec<String> = s
+                .shard
+                .status
+                .iter()
+                .filter(|(_, st)| *st != "completed" && *st != "failed")
+                .take(10)
+                .map(|(i, st)| format!("{i} ({st})"))
+                .collect();
+            bail!(
+                "shard {}/{} in {} did not finish (cases {}): run its `raceway sweep ... --shard {}/{}` again \
+                 with --resume and the same --out, then merge",
+                s.shard.index,
+                s.shard.count,
+                d.display(),
+                open.join(", "),
+                s.shard.index,
+                s.shard.count
+            );
+        }
+    }
     for (&i, d) in &holder {
         let dir = d.join("cases").join(&plan.cases[i].dir);
         if !dir.join("summary.json").exists() {
@@ -933,5 +1085,6 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<Outcome> {
         copy_dir(&d.join("cases").join(dir), &cases_dir.join(dir))?;
     }
     let _ = std::fs::remove_file(out.join("shard.json"));
+    claim_folder(out, &plan, false)?;
     assemble(out, &plan)
 }

@@ -19,8 +19,10 @@ use crate::model::{BuildError, Component, ModelBuilder};
 use crate::units::{AngularDamping, AngularStiffness, Damping, Force, Frequency, Length, Stiffness, Time};
 use serde::{Deserialize, Serialize};
 
-/// Largest number of nodes of one shaft (dense 5n × 5n matrices).
-pub const MAX_NODES: usize = 2000;
+/// Most elements a shaft may have. Its matrices are dense (n = 5 (elements + 1) DOFs, a dozen
+/// n × n matrices between the body and the analyses): 500 elements are 2505 DOFs, 50 MB a
+/// matrix; 4000 would be 16 GB and more, which a scene typo must not be able to ask for.
+pub const MAX_SHAFT_ELEMENTS: usize = 500;
 
 /// A uniform stretch of shaft.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -166,6 +168,9 @@ impl ShaftComponent {
     }
 
     /// Assemble shaft elements and disks (supports and damping not included).
+    ///
+    /// # Errors
+    /// No segment, a bad segment, more than [`MAX_SHAFT_ELEMENTS`] elements in all.
     pub fn assemble(&self) -> Result<AssembledShaft, BuildError> {
         if self.segments.is_empty() {
             return Err(BuildError::at("segments", "a shaft needs at least one segment"));
@@ -174,6 +179,22 @@ impl ShaftComponent {
         let x0 = self.start.map_or(0.0, |s| s.value());
         let mut x = vec![x0];
         let mut elements = Vec::new();
+        let mut total = 0usize;
+        for (i, s) in self.segments.iter().enumerate() {
+            total = total.saturating_add(s.elements);
+            if total > MAX_SHAFT_ELEMENTS {
+                let dofs = total.saturating_add(1).saturating_mul(NODE_DOFS);
+                return Err(BuildError::at(
+                    &format!("segments[{i}].elements"),
+                    format!(
+                        "the shaft would have {total} elements or more ({dofs} DOFs, dense matrices of {} each); \
+                         at most {MAX_SHAFT_ELEMENTS} elements are supported: rotors converge with far fewer \
+                         (tens), so use fewer, longer elements",
+                        crate::record::run_dir::human_bytes((dofs as f64).powi(2) * 8.0)
+                    ),
+                ));
+            }
+        }
         for (i, s) in self.segments.iter().enumerate() {
             let key = format!("segments[{i}]");
             let (l, od) = (s.length.value(), s.outer_diameter.value());

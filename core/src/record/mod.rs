@@ -1,15 +1,21 @@
 //! The recorder: channels declared in the scene, sampled at a fixed rate through the
 //! integrator's dense output, streamed to `channels.npy` (column 0 is time) with an
-//! `index.json` of channel names and units.
+//! `index.json` of channel names and units; the run folder that owns those files
+//! ([`run_dir`]) and the checkpoints a run resumes from ([`checkpoint`]).
 
+pub mod checkpoint;
+pub(crate) mod fault;
 mod npy;
+pub mod run_dir;
 
+pub use checkpoint::Checkpoint;
 pub use npy::{NpyWriter, read_npy};
+pub use run_dir::{RunDir, RunDirError};
 
 use crate::model::{Channel, Model};
 use serde::Serialize;
 use std::io;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 /// Pick channels by exact name or dotted prefix (`disk.position` → x, y, z). Empty request:
@@ -79,30 +85,60 @@ pub struct Recorder {
 }
 
 impl Recorder {
-    /// Create `channels.npy` and `index.json` in `dir`.
+    /// Create `channels.npy` and `index.json` in the run folder.
     pub fn create(
-        dir: &Path,
+        dir: &RunDir,
         channels: Vec<Channel>,
         rate: f64,
         start: f64,
         state_len: usize,
     ) -> io::Result<Self> {
-        std::fs::create_dir_all(dir)?;
-        let writer = NpyWriter::create(&dir.join("channels.npy"), channels.len() + 1)?;
+        let writer = NpyWriter::create(dir.create("channels.npy")?, channels.len() + 1)?;
+        Self::with_writer(dir, channels, rate, start, state_len, writer, 0)
+    }
+
+    /// Continue the `channels.npy` of an interrupted run: its first `rows` rows are kept, and
+    /// the next sample is number `next` (both from the checkpoint).
+    pub fn resume(
+        dir: &RunDir,
+        channels: Vec<Channel>,
+        (rate, start): (f64, f64),
+        state_len: usize,
+        (next, rows): (u64, u64),
+    ) -> io::Result<Self> {
+        let writer = NpyWriter::resume(dir.open_existing("channels.npy")?, channels.len() + 1, rows)
+            .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", dir.file("channels.npy").display())))?;
+        Self::with_writer(dir, channels, rate, start, state_len, writer, next)
+    }
+
+    fn with_writer(
+        dir: &RunDir,
+        channels: Vec<Channel>,
+        rate: f64,
+        start: f64,
+        state_len: usize,
+        writer: NpyWriter,
+        next: u64,
+    ) -> io::Result<Self> {
         let r = Recorder {
-            dir: dir.to_path_buf(),
+            dir: dir.path().to_path_buf(),
             row: vec![0.0; channels.len() + 1],
             channels,
             writer,
             rate,
             start,
-            next: 0,
+            next,
             y_buf: vec![0.0; state_len],
             sig_buf: Vec::new(),
             last_flush: Instant::now(),
         };
         r.write_index()?;
         Ok(r)
+    }
+
+    /// Where the recording stands: (number of the next sample, rows written).
+    pub fn position(&self) -> (u64, u64) {
+        (self.next, self.writer.rows())
     }
 
     fn write_index(&self) -> io::Result<()> {
@@ -115,9 +151,9 @@ impl Recorder {
             rows: self.writer.rows(),
             columns,
         };
-        std::fs::write(
-            self.dir.join("index.json"),
-            serde_json::to_string_pretty(&idx).map_err(io::Error::other)? + "\n",
+        run_dir::write_atomic(
+            &self.dir.join("index.json"),
+            (serde_json::to_string_pretty(&idx).map_err(io::Error::other)? + "\n").as_bytes(),
         )
     }
 
@@ -154,12 +190,26 @@ impl Recorder {
         Ok(())
     }
 
-    /// Make everything recorded so far durable.
+    /// Write everything recorded so far to disk (the header and `index.json` count it).
     pub fn flush(&mut self) -> io::Result<()> {
-        self.writer.flush()?;
+        let written = self.writer.flush();
+        // after a failed write the writer has dropped to the rows on disk; say so in the index
+        let indexed = self.write_index();
+        self.last_flush = Instant::now();
+        written.and(indexed)
+    }
+
+    /// [`Recorder::flush`] and fsync: before a checkpoint counts the rows.
+    pub fn sync(&mut self) -> io::Result<()> {
+        self.writer.sync()?;
         self.write_index()?;
         self.last_flush = Instant::now();
         Ok(())
+    }
+
+    /// Channel columns plus time.
+    pub fn columns(&self) -> usize {
+        self.channels.len() + 1
     }
 
     /// Rows written.

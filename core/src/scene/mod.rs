@@ -11,9 +11,11 @@
 //!
 //! Plugins' components and elements are typetag trait objects named by their `type` key.
 
+mod bytes;
 mod overrides;
 mod source;
 
+pub use bytes::ByteSize;
 pub use overrides::Override;
 pub use source::SourceMap;
 
@@ -189,6 +191,32 @@ pub struct SimulationOptions {
     /// Where the run starts: "as_given" (default) or "static_equilibrium".
     #[serde(default)]
     pub initial_state: InitialState,
+    /// Most steps in any one output interval (1/`output.rate` of simulated time) before the run
+    /// is stopped as crawling, naming the entries that vary fastest (CVODE's `mxstep`).
+    #[serde(default = "default_max_steps")]
+    pub max_steps: u64,
+}
+
+/// Default of `simulation.max_steps`: a million steps per output interval. The paper's coupled
+/// rotor takes about 26 steps per 0.1 ms interval, so only a run whose steps have collapsed
+/// (a stiff or discontinuous force) gets there, after seconds, not hours.
+pub const DEFAULT_MAX_STEPS: u64 = 1_000_000;
+
+fn default_max_steps() -> u64 {
+    DEFAULT_MAX_STEPS
+}
+
+/// Default of `simulation.min_step` (s): a step below it stops the run with a diagnosis. No
+/// scene shipped or tested steps below 1e-9 s; far below that the run is crawling, not
+/// resolving physics.
+pub const DEFAULT_MIN_STEP: f64 = 1e-12;
+
+fn default_checkpoint() -> Time {
+    Time::si(60.0)
+}
+
+fn default_max_size() -> ByteSize {
+    ByteSize(10e9)
 }
 
 fn default_rate() -> Frequency {
@@ -209,11 +237,25 @@ pub struct OutputOptions {
     /// Time at which recording starts (to skip a transient).
     #[serde(default)]
     pub start: Option<Time>,
+    /// Wall-clock time between checkpoints (`raceway resume` continues from the last); one is
+    /// also written when the run is interrupted (SIGTERM, SIGINT). Default 60 s.
+    #[serde(default = "default_checkpoint")]
+    pub checkpoint: Time,
+    /// Most a run may write into its folder, estimated before it starts (samples × columns ×
+    /// 8 bytes). Default 10 GB.
+    #[serde(default = "default_max_size")]
+    pub max_size: ByteSize,
 }
 
 impl Default for OutputOptions {
     fn default() -> Self {
-        OutputOptions { rate: default_rate(), channels: Vec::new(), start: None }
+        OutputOptions {
+            rate: default_rate(),
+            channels: Vec::new(),
+            start: None,
+            checkpoint: default_checkpoint(),
+            max_size: default_max_size(),
+        }
     }
 }
 
@@ -460,8 +502,8 @@ impl LoadedScene {
 
     fn validate(&self) -> Result<(), SceneError> {
         let s = &self.scene.simulation;
-        if s.duration.value() <= 0.0 {
-            return Err(self.error("simulation.duration", "must be positive"));
+        if s.duration.value().is_nan() || s.duration.value() <= 0.0 || !s.duration.value().is_finite() {
+            return Err(self.error("simulation.duration", "must be positive and finite"));
         }
         if !(s.rtol > 0.0 && s.rtol < 0.1) {
             return Err(self
@@ -509,9 +551,16 @@ impl LoadedScene {
                 return Err(self.error(key, "blow-up limits must be positive"));
             }
         }
+        if s.max_steps == 0 {
+            return Err(self.error("simulation.max_steps", "must be at least 1"));
+        }
         let o = &self.scene.output;
-        if o.rate.value() <= 0.0 {
+        if o.rate.value().is_nan() || o.rate.value() <= 0.0 || !o.rate.value().is_finite() {
             return Err(self.error("output.rate", "must be positive"));
+        }
+        if o.checkpoint.value().is_nan() || o.checkpoint.value() <= 0.0 {
+            return Err(self
+                .error("output.checkpoint", "the time between checkpoints must be positive, e.g. \"60 s\""));
         }
         if let Some(t0) = o.start
             && (t0.value() < 0.0 || t0.value() >= s.duration.value())
@@ -591,6 +640,7 @@ impl SimulationOptions {
             min_step: None,
             limits: Limits::default(),
             initial_state: InitialState::AsGiven,
+            max_steps: DEFAULT_MAX_STEPS,
         }
     }
 }

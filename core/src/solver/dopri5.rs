@@ -1,7 +1,7 @@
 //! Dormand–Prince 5(4) with PI step-size control and dense output (Hairer–Nørsett–Wanner,
 //! Solving ODEs I, §II.4 and the DOPRI5 code's continuous extension of order 4).
 
-use super::{OdeSystem, SolverError, Stats, check_limits, first_non_finite};
+use super::{OdeSystem, SolverError, SolverState, Stats, check_limits, first_non_finite};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -179,6 +179,58 @@ impl Dopri5 {
     /// Step size the next step will try.
     pub fn next_step(&self) -> f64 {
         self.h
+    }
+
+    /// Everything the next steps depend on (a checkpoint): time, state, first stage (FSAL),
+    /// dense-output coefficients of the last step, step size and the PI controller's memory.
+    pub fn snapshot(&self) -> SolverState {
+        let mut arrays = vec![self.y.clone(), self.k[0].clone()];
+        arrays.extend(self.cont.iter().cloned());
+        SolverState {
+            method: "dopri5".into(),
+            t: self.t,
+            t_prev: self.t_prev,
+            h: self.h,
+            err_old: self.err_old,
+            rejected_last: self.rejected_last,
+            non_finite: self.non_finite,
+            stats: self.stats,
+            arrays,
+        }
+    }
+
+    /// Continue from a [`Dopri5::snapshot`] of an integrator of the same system: the steps that
+    /// follow are bit for bit those the snapshotted integrator would have taken.
+    pub fn restore(&mut self, s: &SolverState) -> Result<(), String> {
+        let n = self.y.len();
+        s.check("dopri5", 7, n)?;
+        self.t = s.t;
+        self.t_prev = s.t_prev;
+        self.h = s.h;
+        self.err_old = s.err_old;
+        self.rejected_last = s.rejected_last;
+        self.non_finite = s.non_finite;
+        self.stats = s.stats;
+        self.y.copy_from_slice(&s.arrays[0]);
+        self.k[0].copy_from_slice(&s.arrays[1]);
+        for (c, a) in self.cont.iter_mut().zip(&s.arrays[2..]) {
+            c.copy_from_slice(a);
+        }
+        Ok(())
+    }
+
+    /// The `count` entries that vary fastest relative to their tolerance (|dy_i| / scale_i at
+    /// the current state), largest first: where a crawling or failing integration spends its
+    /// steps.
+    pub fn fastest_entries(&self, count: usize) -> Vec<usize> {
+        let mut v: Vec<(usize, f64)> = (0..self.y.len())
+            .map(|i| {
+                let r = (self.k[0][i] / self.scale(i, self.y[i], self.y[i])).abs();
+                (i, if r.is_finite() { r } else { f64::INFINITY })
+            })
+            .collect();
+        v.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        v.into_iter().take(count).map(|(i, _)| i).collect()
     }
 
     /// Take one accepted step (retrying rejected ones), ending at or before `t_end`.

@@ -39,7 +39,7 @@ impl OdeSystem for crate::model::Model {
 }
 
 /// Counters of an integration.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Stats {
     /// Accepted steps.
     pub steps: u64,
@@ -47,6 +47,46 @@ pub struct Stats {
     pub rejected: u64,
     /// Right-hand-side evaluations.
     pub rhs_evaluations: u64,
+}
+
+/// An integrator's complete state at a step boundary (a checkpoint): restoring it into an
+/// integrator of the same system makes the following steps bit-identical to an uninterrupted
+/// integration. `arrays` are the method's vectors, each as long as the state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolverState {
+    /// `dopri5` or `rk4`.
+    pub method: String,
+    /// Time reached.
+    pub t: f64,
+    /// Start of the last step (dense output).
+    pub t_prev: f64,
+    /// Step size the next step tries.
+    pub h: f64,
+    /// PI controller memory (dopri5).
+    pub err_old: f64,
+    /// Whether the last attempt was rejected (dopri5).
+    pub rejected_last: bool,
+    /// Entry found non-finite by the last rejected attempt (dopri5).
+    pub non_finite: Option<usize>,
+    /// Counters.
+    pub stats: Stats,
+    /// The method's vectors (state, stages, dense-output coefficients).
+    pub arrays: Vec<Vec<f64>>,
+}
+
+impl SolverState {
+    fn check(&self, method: &str, arrays: usize, n: usize) -> Result<(), String> {
+        if self.method != method {
+            return Err(format!(
+                "the checkpoint is of a {} integration, this run uses {method}",
+                self.method
+            ));
+        }
+        if self.arrays.len() != arrays || self.arrays.iter().any(|a| a.len() != n) {
+            return Err(format!("the checkpoint's state does not have this model's {n} entries"));
+        }
+        Ok(())
+    }
 }
 
 /// Why an integration stopped early. `index` is the state entry at fault.
@@ -171,6 +211,31 @@ impl Integrator {
         match self {
             Integrator::Dopri5(i) => i.stats(),
             Integrator::Rk4(i) => i.stats(),
+        }
+    }
+    /// The integrator's state at its last step (a checkpoint).
+    pub fn snapshot(&self) -> SolverState {
+        match self {
+            Integrator::Dopri5(i) => i.snapshot(),
+            Integrator::Rk4(i) => i.snapshot(),
+        }
+    }
+    /// Continue from a snapshot of an integrator of the same system and method.
+    ///
+    /// # Errors
+    /// The snapshot is of another method or another state length.
+    pub fn restore(&mut self, s: &SolverState) -> Result<(), String> {
+        match self {
+            Integrator::Dopri5(i) => i.restore(s),
+            Integrator::Rk4(i) => i.restore(s),
+        }
+    }
+    /// The `count` fastest-varying entries relative to their tolerance (dopri5; rk4 has no
+    /// tolerances and reports none).
+    pub fn fastest_entries(&self, count: usize) -> Vec<usize> {
+        match self {
+            Integrator::Dopri5(i) => i.fastest_entries(count),
+            Integrator::Rk4(_) => Vec::new(),
         }
     }
 }

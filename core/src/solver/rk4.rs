@@ -1,7 +1,7 @@
 //! Classical fixed-step Runge–Kutta 4, with cubic Hermite dense output from the states and
 //! derivatives at both ends of the step (the end derivative is the next step's first stage).
 
-use super::{OdeSystem, SolverError, Stats, check_limits, first_non_finite};
+use super::{OdeSystem, SolverError, SolverState, Stats, check_limits, first_non_finite};
 
 /// Fixed-step RK4.
 #[derive(Debug)]
@@ -66,6 +66,35 @@ impl Rk4 {
     /// Counters.
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+
+    /// Everything the next steps and the dense output depend on (a checkpoint).
+    pub fn snapshot(&self) -> SolverState {
+        SolverState {
+            method: "rk4".into(),
+            t: self.t,
+            t_prev: self.t_prev,
+            h: self.h,
+            err_old: 0.0,
+            rejected_last: false,
+            non_finite: None,
+            stats: self.stats,
+            arrays: vec![self.y.clone(), self.y_prev.clone(), self.f_prev.clone(), self.k[0].clone()],
+        }
+    }
+
+    /// Continue from a [`Rk4::snapshot`] of an integrator of the same system.
+    pub fn restore(&mut self, s: &SolverState) -> Result<(), String> {
+        s.check("rk4", 4, self.y.len())?;
+        self.t = s.t;
+        self.t_prev = s.t_prev;
+        self.h = s.h;
+        self.stats = s.stats;
+        self.y.copy_from_slice(&s.arrays[0]);
+        self.y_prev.copy_from_slice(&s.arrays[1]);
+        self.f_prev.copy_from_slice(&s.arrays[2]);
+        self.k[0].copy_from_slice(&s.arrays[3]);
+        Ok(())
     }
 
     /// One step of size h (shortened to land on `t_end`).

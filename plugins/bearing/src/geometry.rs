@@ -390,10 +390,24 @@ impl BearingGeometry {
                 ),
             ));
         }
-        if !(guide > 0.0 && guide.is_finite()) {
+        // between the rings: above the inner raceway's bottom, below the outer one's (a cage
+        // beyond them would have no ring land to run on)
+        if !(id > dm - d && od < dm + d) {
+            return Err(err(
+                "cage",
+                format!(
+                    "the cage must lie between the rings: pitch diameter − D ({:.3} mm) < inner_diameter ({:.3} mm) and outer_diameter ({:.3} mm) < pitch diameter + D ({:.3} mm)",
+                    (dm - d) * 1e3,
+                    id * 1e3,
+                    od * 1e3,
+                    (dm + d) * 1e3
+                ),
+            ));
+        }
+        if !(guide > 0.0 && guide.is_finite() && guide < od - id) {
             return Err(err(
                 "cage.guide_clearance",
-                "must be positive: the cage needs room to run on its land",
+                "must be positive (the cage needs room to run on its land) and smaller than the cage's wall",
             ));
         }
         if !(pocket > 0.0 && pocket < d) {

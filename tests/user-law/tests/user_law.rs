@@ -78,7 +78,8 @@ fn user_law_is_used_from_a_scene_file() {
         .unwrap_or_else(|e| panic!("{e}"));
     let dir = tempfile::tempdir().unwrap();
     let summary =
-        run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None }).unwrap();
+        run(&s, RunOptions { out_dir: dir.path().to_path_buf(), duration: None, progress: None, stop: None })
+            .unwrap();
     assert_eq!(summary.status, "completed");
     let (rows, cols, data) = read_npy(&dir.path().join("channels.npy")).unwrap();
     assert_eq!((rows, cols), (201, 3));
