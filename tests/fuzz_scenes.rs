@@ -5,6 +5,11 @@
 //! counts as a hang), no abort (an abort would end this process and fail the test). Scene
 //! errors and failed runs are fine: they are the clear answers the caps and checks give.
 //!
+//! Each input's work is bounded as a short test run's: its duration is cut to 2 ms, its records
+//! capped at 50 MB (`output.max_size`) and its steps at 5000 per output interval
+//! (`simulation.max_steps`), so what is left slow is a hang, not a long or stiff scene the caps
+//! would stop.
+//!
 //! In CI it runs for `RACEWAY_FUZZ_SECONDS` (default 20) seconds; the longer documented run is
 //! `RACEWAY_FUZZ_SECONDS=600 cargo test --release --test fuzz_scenes -- --nocapture`
 //! (VALIDATION.md, "Reliability").
@@ -179,10 +184,18 @@ fn mutated_shipped_scenes_never_panic_hang_or_abort() {
     let t0 = Instant::now();
     // quiet the default hook: a panic is counted (and its message kept) below
     std::panic::set_hook(Box::new(|_| {}));
+    // RACEWAY_FUZZ_ONLY=N runs input N alone (the same seed makes the same inputs), to reproduce
+    let only: Option<usize> = std::env::var("RACEWAY_FUZZ_ONLY").ok().and_then(|s| s.parse().ok());
     while t0.elapsed().as_secs_f64() < seconds {
         let (name, base) = &bases[tally.inputs % bases.len()];
         let text = mutated(base, &mut rng);
         tally.inputs += 1;
+        if only.is_some_and(|n| n != tally.inputs) {
+            if only.is_some_and(|n| n < tally.inputs) {
+                break;
+            }
+            continue;
+        }
         let out = tmp.path().join(format!("case{}", tally.inputs % 8));
         let started = Instant::now();
         let stop = Arc::new(AtomicBool::new(false));
@@ -198,21 +211,30 @@ fn mutated_shipped_scenes_never_panic_hang_or_abort() {
             })
         };
         let result = std::panic::catch_unwind(AssertUnwindSafe(|| {
-            // the scene as mutated, its duration cut to 2 ms when longer (shipped scenes run for
-            // seconds; a mutated shorter duration stays)
-            let checkpoint = Override { path: "output.checkpoint".into(), value: "\"1000 s\"".into() };
+            // the scene as mutated, its work bounded as a short test run's: duration cut to 2 ms
+            // when longer (shipped scenes run for seconds; a mutated shorter duration stays),
+            // records capped at 50 MB (a mutated rate of 1 GHz is then refused by the cap, as a
+            // 1e12 Hz one is by the default cap), at most 5000 steps per output interval
+            let fixed = [
+                Override { path: "output.checkpoint".into(), value: "\"1000 s\"".into() },
+                Override { path: "output.max_size".into(), value: "\"50 MB\"".into() },
+                Override { path: "simulation.max_steps".into(), value: "5000".into() },
+            ];
             let dir = tmp.path().to_path_buf();
-            let scene = LoadedScene::from_str(&text, name, dir.clone(), std::slice::from_ref(&checkpoint))
-                .map(|s| {
-                    if s.scene.simulation.duration.value() <= 2e-3 {
-                        return s;
-                    }
-                    let short = [
-                        checkpoint.clone(),
-                        Override { path: "simulation.duration".into(), value: "\"2 ms\"".into() },
-                    ];
-                    LoadedScene::from_str(&text, name, dir.clone(), &short).unwrap_or(s)
-                });
+            let scene = LoadedScene::from_str(&text, name, dir.clone(), &fixed).map(|s| {
+                if s.scene.simulation.duration.value() <= 2e-3 {
+                    return s;
+                }
+                let mut short = fixed.to_vec();
+                short.push(Override { path: "simulation.duration".into(), value: "\"2 ms\"".into() });
+                LoadedScene::from_str(&text, name, dir.clone(), &short).unwrap_or(s)
+            });
+            if only.is_some() {
+                eprintln!(
+                    "{:?}",
+                    scene.as_ref().map(|s| (s.scene.simulation.duration, s.scene.output.max_size))
+                );
+            }
             match scene {
                 Err(_) => 0,
                 Ok(s) => match sim::run(&s, RunOptions { stop: Some(&stop), ..RunOptions::new(&out) }) {
@@ -257,7 +279,7 @@ fn mutated_shipped_scenes_never_panic_hang_or_abort() {
         tally.panics.len(),
         tally.hangs.len()
     );
-    assert!(tally.inputs >= 10, "too few inputs tried: {tally:?}");
+    assert!(only.is_some() || tally.inputs >= 10, "too few inputs tried: {tally:?}");
     assert!(tally.panics.is_empty(), "panics:\n{}", tally.panics.join("\n---\n"));
     assert!(tally.hangs.is_empty(), "hangs:\n{}", tally.hangs.join("\n---\n"));
 }

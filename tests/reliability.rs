@@ -90,13 +90,20 @@ fn kill_minus_nine_then_resume_gives_the_uninterrupted_bytes() {
     let wall = t0.elapsed().as_secs_f64();
     let reference = npy(&d("reference"));
 
-    // kill points at fixed fractions of the reference's wall time (a fixed seed, so CI is
-    // repeatable); the last one kills the resumed run again before resuming a second time
-    for (k, fraction) in [0.35, 0.7, 0.55].into_iter().enumerate() {
+    // kill points at fixed fractions of the simulated time (read from the checkpoints the run
+    // reports in its summary), each a little after a checkpoint so that the resumed run redoes
+    // steps; the last one kills the resumed run again before resuming a second time
+    let t_end = raceway_core::units::Time::parse(&duration).unwrap().value();
+    for (k, fraction) in [0.3, 0.65, 0.5].into_iter().enumerate() {
         let dir = d(&format!("kill{k}"));
         let mut child = run_cmd(&s, &dir, &args).spawn().unwrap();
         wait_started(&mut child, &dir);
-        std::thread::sleep(Duration::from_secs_f64(wall * fraction * 0.8));
+        while child.try_wait().unwrap().is_none()
+            && summary(&dir)["checkpoint_t"].as_f64().unwrap_or(0.0) < fraction * t_end
+        {
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        std::thread::sleep(Duration::from_secs_f64(wall * 0.05));
         child.kill().unwrap(); // SIGKILL
         let status = child.wait().unwrap();
         let st = summary(&dir);
