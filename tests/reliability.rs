@@ -107,6 +107,7 @@ fn kill_minus_nine_then_resume_gives_the_uninterrupted_bytes() {
         child.kill().unwrap(); // SIGKILL
         let status = child.wait().unwrap();
         let st = summary(&dir);
+        let killed_at = st["checkpoint_t"].clone();
         if status.success() {
             eprintln!("kill point {k}: the run finished before the kill");
         } else {
@@ -134,7 +135,7 @@ fn kill_minus_nine_then_resume_gives_the_uninterrupted_bytes() {
         assert_eq!(st["status"], "completed");
         assert!(st["resumes"].as_u64().unwrap() >= 1);
         assert!(!dir.join("checkpoint.bin").exists(), "a completed run keeps no checkpoint");
-        eprintln!("kill point {k}: resumed from t = {} s, identical", st["checkpoint_t"]);
+        eprintln!("kill point {k}: killed after the checkpoint at t = {killed_at} s; resumed: identical");
     }
 
     // killed in the middle of writing its third checkpoint: the second one stays good
