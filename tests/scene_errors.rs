@@ -123,7 +123,7 @@ fn toml_syntax_error_reports_its_line() {
     // a second definition of a key is a TOML error too, reported where it is repeated
     let text = base_with("rtol = 1e-6", "rtol = 1e-6\nrtol = 1e-7");
     let e = scene_err(&text, &[]);
-    check(&e, Some(line_of(&text, "rtol = 1e-7")), "", &["not valid TOML"]);
+    check(&e, Some(line_of(&text, "rtol = 1e-7")), "", &["not valid TOML", "duplicate key `rtol`"]);
 }
 
 #[test]

@@ -163,8 +163,14 @@ impl ForceElement for SpringDamper {
         }
         let (k, kr) = self.stiffness.values();
         let (c, cr) = self.damping.values();
-        if k.iter().chain(kr.iter()).chain(c.iter()).chain(cr.iter()).any(|v| *v < 0.0) {
-            return Err(BuildError::at("stiffness", "stiffness and damping must not be negative"));
+        for (table, (t, r)) in [("stiffness", (k, kr)), ("damping", (c, cr))] {
+            let axes = ["x", "y", "z", "rx", "ry", "rz"];
+            if let Some(i) = t.iter().chain(r.iter()).position(|v| *v < 0.0) {
+                return Err(BuildError::at(
+                    &format!("{table}.{}", axes[i]),
+                    format!("{table} must not be negative"),
+                ));
+            }
         }
         let (pa, qa0) = initial_pose(r.structure(), a);
         let (pb, qb0) = initial_pose(r.structure(), b);

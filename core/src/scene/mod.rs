@@ -11,11 +11,12 @@
 //!
 //! Plugins' components and elements are typetag trait objects named by their `type` key.
 
+mod messages;
 mod overrides;
 mod source;
 
 pub use overrides::Override;
-pub use source::SourceMap;
+pub use source::{LineIndex, SourceMap};
 
 use crate::element::ForceElement;
 use crate::model::{BuildError, BuildPurpose, Component, Model, ModelBuilder};
@@ -326,69 +327,30 @@ fn type_first(v: &mut toml::Value) {
     }
 }
 
-/// The registered `type` names of a plugin trait (as typetag lists them for an unknown tag).
-fn known_types<B: serde::de::DeserializeOwned>() -> String {
-    let mut t = toml::Table::new();
-    t.insert("type".into(), toml::Value::String("\u{1}".into()));
-    match B::deserialize(toml::Value::Table(t)) {
-        Err(e) => e.message().split("expected ").nth(1).unwrap_or("").trim().to_string(),
-        Ok(_) => String::new(),
-    }
-}
-
-/// Turn serde's wording into a message for users; `key` says where it arose.
-fn friendly(msg: &str, key: &str) -> String {
-    // toml's value deserializer appends "in `key`" lines; the key path is reported separately.
-    let mut m = msg.split("\n\nin `").next().unwrap_or(msg).trim().to_string();
-    let list = if key.starts_with("component") {
-        Some(("component", known_types::<Box<dyn Component>>()))
-    } else if key.starts_with("element") {
-        Some(("element", known_types::<Box<dyn ForceElement>>()))
-    } else {
-        None
-    };
-    if (key == "component" || key == "element") && m.contains("expected a sequence") {
-        return format!(
-            "write [[{key}]] with double brackets: a scene lists each {key} as an entry of an array of tables"
-        );
-    }
-    if let Some((what, types)) = &list {
-        if m == "missing field `type`" {
-            return format!("missing key `type`: say which kind of {what} this is, {types}");
-        }
-        if m.contains("expected dyn ") {
-            return format!("`type` must be a string naming the kind of {what}, {types}");
-        }
-    }
-    if let Some(rest) = m.strip_prefix("unknown variant") {
-        m = format!("unknown type{rest}");
-    }
-    if m.starts_with("missing field") {
-        m = m.replacen("missing field", "missing key", 1) + " (it is required here)";
-    }
-    if m.starts_with("unknown field") {
-        m = m.replacen("unknown field", "unknown key", 1);
-    }
-    m.replace("invalid type: integer", "invalid type: a number")
-        .replace("invalid type: floating point", "invalid type: a number")
-        .replace("expected f64", "expected a number")
-        .replace("expected a sequence", "expected an array [...]")
-        .replace("expected u64", "expected a whole number")
-        .replace("expected usize", "expected a whole number")
-        .replace("invalid type: map", "invalid type: a table")
-        .replace("invalid type: sequence", "invalid type: an array")
-}
-
 impl LoadedScene {
     /// Read and check a scene file, applying `--set` overrides.
     pub fn from_file(path: &Path, overrides: &[Override]) -> Result<Self, SceneError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+        let at = |line, message| SceneError {
             file: file.clone(),
-            line: None,
+            line,
             key: String::new(),
             from_override: false,
-            message: format!("cannot read the scene file: {e}"),
+            message,
+        };
+        let bytes = std::fs::read(path).map_err(|e| at(None, format!("cannot read the scene file: {e}")))?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            // say where: an editor can jump to the line, `cmp`/`xxd` to the byte
+            let offset = e.utf8_error().valid_up_to();
+            let lines = LineIndex::of_bytes(e.as_bytes());
+            at(
+                Some(lines.line(offset)),
+                format!(
+                    "not valid UTF-8: byte {offset} (column {}, value 0x{:02x}) is not UTF-8 text; save the file as UTF-8",
+                    lines.column(offset),
+                    e.as_bytes()[offset]
+                ),
+            )
         })?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Self::from_str(&text, &file, dir, overrides)
@@ -409,8 +371,8 @@ impl LoadedScene {
             message,
         };
         let mut table: toml::Table = toml::from_str(text).map_err(|e| {
-            let line = e.span().map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
-            err(line, "", false, format!("not valid TOML: {}", e.message().trim()))
+            let line = e.span().map(|s| LineIndex::new(text).line(s.start));
+            err(line, "", false, messages::toml_syntax(e.message(), text, e.span()))
         })?;
         let source = SourceMap::new(text).map_err(|e| err(None, "", false, e.message().to_string()))?;
         let mut overridden = Vec::new();
@@ -437,7 +399,7 @@ impl LoadedScene {
         };
         loaded.scene = serde_path_to_error::deserialize(value).map_err(|e| {
             let key = serde_path(e.path());
-            loaded.error(&key, friendly(e.inner().message(), &key))
+            loaded.error(&key, messages::friendly(e.inner().message(), &key, &loaded.table))
         })?;
         loaded.validate()?;
         Ok(loaded)
@@ -567,7 +529,7 @@ impl LoadedScene {
             let e: Box<dyn ForceElement> = serde_path_to_error::deserialize(raw).map_err(|err| {
                 let inner = serde_path(err.path());
                 let at = if inner.is_empty() { key.clone() } else { format!("{key}.{inner}") };
-                self.error(&at, friendly(err.inner().message(), &at))
+                self.error(&at, messages::friendly(err.inner().message(), &at, &self.table))
             })?;
             b.add_element(e);
         }
