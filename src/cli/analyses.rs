@@ -5,8 +5,12 @@ use crate::plot::SavePng;
 use crate::plot::results::campbell_chart;
 use anyhow::{Context as _, Result, bail};
 use raceway_core::analysis;
+use raceway_core::body::FlexibleBody;
+use raceway_core::fem::{MassProperties, ShaftComponent, ShaftMassSummary};
+use raceway_core::math::DMatrix;
 use raceway_core::model::Model;
 use raceway_core::units::AngularVelocity;
+use serde::Deserialize as _;
 use std::path::{Path, PathBuf};
 
 /// Parse "5400rpm" / "5400 rpm" / "90 rev/s" into rpm.
@@ -72,6 +76,7 @@ pub fn modal(
     speed: &str,
     modes: usize,
     json: bool,
+    lateral: bool,
     out: Option<&Path>,
     set: &[String],
 ) -> Result<()> {
@@ -79,6 +84,9 @@ pub fn modal(
     let mut model = model_of(scene, set)?;
     let mut r = analysis::modal(&mut model, rpm * std::f64::consts::PI / 30.0)?;
     r.speed_rpm = rpm;
+    if lateral {
+        r.modes.retain(|m| m.whirl != analysis::Whirl::Axial);
+    }
     if r.rigid_body_roots > 0 {
         eprintln!(
             "note: {} free rigid-body motion(s) (zero eigenvalues) left out of the modes",
@@ -123,13 +131,19 @@ pub fn campbell(
     speeds: &str,
     modes: usize,
     orders: &[f64],
+    max_damping_ratio: f64,
     out: &Path,
     set: &[String],
 ) -> Result<()> {
+    if max_damping_ratio.is_nan() || max_damping_ratio <= 0.0 {
+        bail!(
+            "--max-damping-ratio {max_damping_ratio}: give a positive damping ratio (1 keeps every crossing)"
+        );
+    }
     let speeds = parse_speed_range(speeds)?;
     let mut model = model_of(scene, set)?;
     let started = std::time::Instant::now();
-    let c = analysis::campbell(&mut model, &speeds, modes, orders)?;
+    let c = analysis::campbell_with_damping_limit(&mut model, &speeds, modes, orders, max_damping_ratio)?;
     out_dir(out)?;
     write(out.join("campbell.csv"), &c.to_csv())?;
     write(out.join("criticals.json"), &(serde_json::to_string_pretty(&c.criticals_json())? + "\n"))?;
@@ -142,6 +156,17 @@ pub fn campbell(
         c.criticals.iter().map(|c| format!("{:.1}", c.speed_rpm)).collect::<Vec<_>>().join(", "),
         out.display()
     );
+    if !c.damped.is_empty() {
+        eprintln!(
+            "note: {} crossing(s) with damping ratio ≥ {max_damping_ratio} left out of the critical speeds (listed as damped_crossings): {}",
+            c.damped.len(),
+            c.damped
+                .iter()
+                .map(|d| format!("{:.1} rpm (ζ {:.2})", d.speed_rpm, d.damping_ratio))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
     Ok(())
 }
 
@@ -215,7 +240,8 @@ pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &
     Ok(())
 }
 
-/// `raceway info`: bodies, nodes and their positions, elements, channels.
+/// `raceway info`: bodies, nodes and their positions, mass properties (each flexible body as a
+/// rigid body, each shaft alone, its disks), elements, channels.
 pub fn info(scene: &Path, set: &[String]) -> Result<()> {
     // the model a run integrates (a dynamic bearing's balls and cage included)
     let loaded = load_scene(scene, set)?;
@@ -232,15 +258,44 @@ pub fn info(scene: &Path, set: &[String]) -> Result<()> {
             f.dofs(),
             f.fixed.iter().filter(|x| **x).count()
         );
+        let m = flex_mass_properties(f);
+        println!(
+            "  as a rigid body (with its disks and attached bodies): mass {:.6} kg, centre of mass x = {:.3} mm; transverse inertia about it {:.6e} kg m^2",
+            m.mass,
+            m.centre_x * 1e3,
+            m.transverse
+        );
         for n in &f.nodes {
             println!("  {}.{:<6} x = {:>10.3} mm", f.name, n.name, n.position.x * 1e3);
         }
     }
     for a in &s.attached {
         println!(
-            "attached body {} on {}.{}: mass {} kg",
-            a.name, s.flex[a.flex].name, s.flex[a.flex].nodes[a.node].name, a.mass
+            "attached body {} on {}.{}: mass {} kg, polar inertia {:.6e} kg m^2, diametral inertia {:.6e} kg m^2",
+            a.name,
+            s.flex[a.flex].name,
+            s.flex[a.flex].nodes[a.node].name,
+            a.mass,
+            a.polar_inertia,
+            a.diametral_inertia
         );
+    }
+    for (name, m) in shaft_mass_summaries(&loaded.table)? {
+        println!("shaft {name} alone (no disks): {}", mass_line(&m.shaft));
+        for (i, d) in m.disks.iter().enumerate() {
+            println!(
+                "  disk {} on {name}.n{} (x = {:.3} mm): mass {:.6} kg, polar inertia {:.6e} kg m^2, diametral inertia {:.6e} kg m^2",
+                d.name.clone().unwrap_or_else(|| format!("disks[{i}]")),
+                d.node,
+                d.x * 1e3,
+                d.disk.mass,
+                d.disk.polar,
+                d.disk.diametral
+            );
+        }
+        if !m.disks.is_empty() {
+            println!("  shaft {name} with its disks: {}", mass_line(&m.rotor));
+        }
     }
     for (name, e) in model.element_names.iter().zip(&model.elements) {
         println!("element {name} ({})", e.typetag_name());
@@ -259,4 +314,41 @@ pub fn info(scene: &Path, set: &[String]) -> Result<()> {
         println!("  {} state entries", analysis.structure.layout.len());
     }
     Ok(())
+}
+
+/// "mass … kg, centre of mass x = … mm; polar … and transverse … kg m^2 about it".
+fn mass_line(m: &MassProperties) -> String {
+    format!(
+        "mass {:.6} kg, centre of mass x = {:.3} mm; about it: polar inertia {:.6e} kg m^2, transverse inertia {:.6e} kg m^2",
+        m.mass,
+        m.centre_x * 1e3,
+        m.polar,
+        m.transverse
+    )
+}
+
+/// A flexible body's mass, centre of mass and transverse inertia from its mass matrix, into
+/// which attached masses and diametral inertias are merged. Its polar inertia is not: the model
+/// zeroes G at fixed DOFs, so the shaft's own assembly (`shaft_mass_summaries`) gives that.
+fn flex_mass_properties(f: &FlexibleBody) -> MassProperties {
+    let x: Vec<f64> = f.nodes.iter().map(|n| n.position.x).collect();
+    MassProperties::of_matrices(&f.mass, &DMatrix::zeros(f.dofs(), f.dofs()), &x)
+}
+
+/// The mass summary of every `shaft` component of a scene table, by name.
+fn shaft_mass_summaries(table: &toml::Table) -> Result<Vec<(String, ShaftMassSummary)>> {
+    let mut out = Vec::new();
+    let components = table.get("component").and_then(toml::Value::as_array).map(Vec::as_slice).unwrap_or(&[]);
+    for c in components {
+        let Some(mut t) = c.as_table().cloned() else { continue };
+        if t.remove("type").as_ref().and_then(toml::Value::as_str) != Some("shaft") {
+            continue;
+        }
+        // the scene loaded and built, so the component reads again
+        let shaft = ShaftComponent::deserialize(toml::Value::Table(t))?;
+        let summary =
+            shaft.mass_summary().map_err(|e| anyhow::anyhow!("shaft {}: {}", shaft.name, e.message))?;
+        out.push((shaft.name.clone(), summary));
+    }
+    Ok(out)
 }

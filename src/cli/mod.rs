@@ -83,6 +83,9 @@ enum Command {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// Lateral modes only: leave out axial ones (whirl `axial`).
+        #[arg(long)]
+        lateral: bool,
         /// Also write files here.
         #[arg(long, short)]
         out: Option<PathBuf>,
@@ -94,7 +97,8 @@ enum Command {
     ///
     /// Writes DIR/campbell.csv (per speed: frequency, damping ratio and whirl of each mode),
     /// DIR/campbell.png and DIR/criticals.json = {"critical_speeds_rpm": [...], ...} (crossings
-    /// of forward-whirl modes with each order line f = k·Ω/2π).
+    /// of forward-whirl modes with each order line f = k·Ω/2π, damping ratio below the limit;
+    /// every crossing is listed with its mode, whirl and damping ratio).
     Campbell {
         /// Scene file (TOML).
         scene: PathBuf,
@@ -110,6 +114,11 @@ enum Command {
         /// Excitation orders for critical speeds, e.g. 1,2.
         #[arg(long, value_delimiter = ',', default_value = "1")]
         orders: Vec<f64>,
+        /// Crossings whose mode has at least this damping ratio are listed apart in
+        /// criticals.json as damped, not as critical speeds (amplification 1/(2ζ) ≤ 1 at the
+        /// default 0.5); 1 keeps them all.
+        #[arg(long, default_value_t = raceway_core::analysis::MAX_CRITICAL_DAMPING_RATIO)]
+        max_damping_ratio: f64,
         /// Override a scene value.
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
@@ -327,11 +336,13 @@ pub fn main() -> ExitCode {
         Command::Run { scene, out, duration, set, quiet, no_report } => {
             run(scene, out, duration, set, quiet, no_report)
         }
-        Command::Modal { scene, speed, modes, json, out, set } => {
-            analyses::modal(&scene, &speed, modes, json, out.as_deref(), &set).map(|_| ExitCode::SUCCESS)
+        Command::Modal { scene, speed, modes, json, lateral, out, set } => {
+            analyses::modal(&scene, &speed, modes, json, lateral, out.as_deref(), &set)
+                .map(|_| ExitCode::SUCCESS)
         }
-        Command::Campbell { scene, speeds, out, modes, orders, set } => {
-            analyses::campbell(&scene, &speeds, modes, &orders, &out, &set).map(|_| ExitCode::SUCCESS)
+        Command::Campbell { scene, speeds, out, modes, orders, max_damping_ratio, set } => {
+            analyses::campbell(&scene, &speeds, modes, &orders, max_damping_ratio, &out, &set)
+                .map(|_| ExitCode::SUCCESS)
         }
         Command::Unbalance { scene, speeds, node, out, set } => {
             analyses::unbalance(&scene, &speeds, &node, &out, &set).map(|_| ExitCode::SUCCESS)

@@ -2,6 +2,14 @@
 //! mode's frequency crosses an excitation order (1× by default): f_i(Ω) = k·Ω/2π, found by
 //! linear interpolation between neighbouring speeds. Backward-whirl crossings are listed apart
 //! (an isotropic rotor's unbalance does not excite them), and so are axial ones.
+//!
+//! Heavily damped crossings are not critical speeds: each crossing carries the damping ratio ζ
+//! of its mode there, and one with ζ ≥ [`MAX_CRITICAL_DAMPING_RATIO`] (0.5) is listed apart as
+//! damped. At ζ = 0.5 the amplification factor 1/(2ζ) of the resonance is 1: the response at
+//! the crossing is no larger than away from it, and such roots (a rigid-body mode on soft,
+//! damped supports reaches ζ ≈ 1) show no peak in an unbalance response. API 684 is stricter
+//! (amplification factor below 2.5, ζ > 0.2, counts as critically damped); the limit here
+//! keeps those so that a reader sees them, with their ζ, and applies the rule of their code.
 
 use super::linear::AnalysisError;
 use super::modal::{ModalResult, Whirl, modal};
@@ -22,7 +30,12 @@ pub struct Critical {
     pub order: f64,
     /// Whirl of the mode there.
     pub whirl: Whirl,
+    /// Damping ratio of the mode there (interpolated like the frequency).
+    pub damping_ratio: f64,
 }
+
+/// Crossings of modes at least this damped are not critical speeds (see the module notes).
+pub const MAX_CRITICAL_DAMPING_RATIO: f64 = 0.5;
 
 /// The Campbell diagram.
 #[derive(Clone, Debug)]
@@ -35,20 +48,37 @@ pub struct CampbellResult {
     pub modes: usize,
     /// Orders.
     pub orders: Vec<f64>,
-    /// Forward-whirl crossings: the critical speeds.
+    /// Forward-whirl crossings with a damping ratio below `max_damping_ratio`: the critical speeds.
     pub criticals: Vec<Critical>,
-    /// Backward crossings.
+    /// Backward crossings (below the damping limit).
     pub backward: Vec<Critical>,
-    /// Axial (and unlabelled) crossings.
+    /// Axial (and unlabelled) crossings (below the damping limit).
     pub other: Vec<Critical>,
+    /// Crossings of any whirl whose damping ratio is at least `max_damping_ratio`.
+    pub damped: Vec<Critical>,
+    /// The damping limit the crossings were sorted by.
+    pub max_damping_ratio: f64,
 }
 
-/// Run modal analyses at each speed (rpm) and find crossings with `orders`.
+/// Run modal analyses at each speed (rpm) and find crossings with `orders`; crossings with a
+/// damping ratio of [`MAX_CRITICAL_DAMPING_RATIO`] or more go to `damped`.
 pub fn campbell(
     model: &mut Model,
     speeds_rpm: &[f64],
     modes: usize,
     orders: &[f64],
+) -> Result<CampbellResult, AnalysisError> {
+    campbell_with_damping_limit(model, speeds_rpm, modes, orders, MAX_CRITICAL_DAMPING_RATIO)
+}
+
+/// [`campbell`] with crossings of damping ratio ≥ `max_damping_ratio` listed apart as damped
+/// (1 or more keeps every crossing: oscillating modes have ζ < 1).
+pub fn campbell_with_damping_limit(
+    model: &mut Model,
+    speeds_rpm: &[f64],
+    modes: usize,
+    orders: &[f64],
+    max_damping_ratio: f64,
 ) -> Result<CampbellResult, AnalysisError> {
     let mut points = Vec::with_capacity(speeds_rpm.len());
     for &rpm in speeds_rpm {
@@ -59,6 +89,7 @@ pub fn campbell(
     let mut criticals = Vec::new();
     let mut backward = Vec::new();
     let mut other = Vec::new();
+    let mut damped = Vec::new();
     for &order in orders {
         for m in 0..modes {
             for w in points.windows(2) {
@@ -83,7 +114,12 @@ pub fn campbell(
                         _ if s < 0.5 => a.whirl,
                         _ => b.whirl,
                     },
+                    damping_ratio: a.damping_ratio + s * (b.damping_ratio - a.damping_ratio),
                 };
+                if c.damping_ratio >= max_damping_ratio {
+                    damped.push(c);
+                    continue;
+                }
                 match c.whirl {
                     Whirl::Forward => criticals.push(c),
                     Whirl::Backward => backward.push(c),
@@ -95,6 +131,7 @@ pub fn campbell(
     criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     backward.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     other.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
+    damped.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     Ok(CampbellResult {
         speeds_rpm: speeds_rpm.to_vec(),
         points,
@@ -103,6 +140,8 @@ pub fn campbell(
         criticals,
         backward,
         other,
+        damped,
+        max_damping_ratio,
     })
 }
 
@@ -132,14 +171,17 @@ impl CampbellResult {
         s
     }
 
-    /// `criticals.json`: `{"critical_speeds_rpm": [...], ...details}`.
+    /// `criticals.json`: `{"critical_speeds_rpm": [...], ...details}`; every crossing with its
+    /// speed, frequency, mode, order, whirl and damping ratio.
     pub fn criticals_json(&self) -> serde_json::Value {
         serde_json::json!({
             "critical_speeds_rpm": self.criticals.iter().map(|c| c.speed_rpm).collect::<Vec<_>>(),
             "orders": self.orders,
+            "max_damping_ratio": self.max_damping_ratio,
             "crossings": self.criticals,
             "backward_crossings": self.backward,
             "axial_or_unlabelled_crossings": self.other,
+            "damped_crossings": self.damped,
         })
     }
 }

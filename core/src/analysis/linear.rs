@@ -198,7 +198,9 @@ fn describe_null_motion(k: &DMatrix<f64>, dofs: &[Dof], model: &Model) -> Option
 ///
 /// With `determined`, a singular stiffness is an error even when the unloaded state already is
 /// in equilibrium (a static deflection of a rotor free to slide is undetermined); without it (the
-/// operating point of a modal analysis) a free-free rotor at rest is accepted.
+/// operating point of a modal analysis) free motions that no load pushes are accepted and left
+/// where they start: a free-free rotor at rest, a rotor on lateral supports under gravity with no
+/// `u_x` held.
 pub fn static_equilibrium(
     model: &mut Model,
     omega: f64,
@@ -207,7 +209,7 @@ pub fn static_equilibrium(
     let dofs = free_dofs(model)?;
     model.set_constant_speed(omega);
     model.set_element_filter(ElementFilter::NoExcitations);
-    let mut result = newton(model, &dofs);
+    let mut result = newton(model, &dofs, !determined);
     if determined && let Ok(y) = &result {
         let (k_int, _) = internal(model, 0.0, &dofs);
         let (k_el, _) = element_jacobians(model, 0.0, y, &dofs, false);
@@ -219,7 +221,32 @@ pub fn static_equilibrium(
     result
 }
 
-fn newton(model: &mut Model, dofs: &[Dof]) -> Result<Vec<f64>, AnalysisError> {
+/// The Newton step K dq = r when K is singular: on the motions K resists, with no move along the
+/// free ones; `None` when r pushes along a free motion, for then no equilibrium exists.
+fn step_without_free_motions(k: &DMatrix<f64>, r: &DVector<f64>, tol: f64) -> Option<DVector<f64>> {
+    let svd = k.clone().svd(true, true);
+    let (u, vt) = (svd.u.as_ref()?, svd.v_t.as_ref()?);
+    let smax = svd.singular_values.max();
+    let mut dq = DVector::zeros(r.len());
+    let mut pushed = 0.0;
+    for (i, &sv) in svd.singular_values.iter().enumerate() {
+        let along = u.column(i).dot(r);
+        if sv > 1e-11 * smax {
+            dq += vt.row(i).transpose() * (along / sv);
+        } else {
+            pushed += along * along;
+        }
+    }
+    // the null vectors come from an SVD of a matrix whose entries span many decades, so a load
+    // that does not push a free motion still projects on them at rounding level (1e-9 of |r|
+    // seen); a load that does push one projects at the order of |r|
+    (pushed.sqrt() <= 1e-6 * r.norm() + tol * (r.len() as f64).sqrt()).then_some(dq)
+}
+
+/// Newton on the free DOFs. With `free_motions`, a stiffness singular only along motions no load
+/// pushes (a rotor on lateral supports free to slide axially, under gravity) is solved on the
+/// motions it resists; those free motions are the modal analysis' rigid-body roots.
+fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64>, AnalysisError> {
     let n = dofs.len();
     let mut y = model.initial_state();
     for d in dofs {
@@ -250,11 +277,14 @@ fn newton(model: &mut Model, dofs: &[Dof]) -> Result<Vec<f64>, AnalysisError> {
         }
         let (k_el, _) = element_jacobians(model, 0.0, &y, dofs, false);
         let k = &k_int + k_el;
-        if let Some(msg) = describe_null_motion(&k, dofs, model) {
-            return Err(AnalysisError::Singular(msg));
-        }
-        let Some(dq) = k.lu().solve(&r) else {
-            return Err(AnalysisError::Singular("the stiffness is singular".into()));
+        let dq = match describe_null_motion(&k, dofs, model) {
+            None => {
+                k.lu().solve(&r).ok_or_else(|| AnalysisError::Singular("the stiffness is singular".into()))?
+            }
+            Some(msg) if free_motions => {
+                step_without_free_motions(&k, &r, tol).ok_or(AnalysisError::Singular(msg))?
+            }
+            Some(msg) => return Err(AnalysisError::Singular(msg)),
         };
         // backtracking: accept the largest step (1, 1/2, ...) that does not increase |r|
         let r0 = r.norm();

@@ -12,7 +12,9 @@ pub mod spectrum;
 pub mod statics;
 pub mod unbalance;
 
-pub use campbell::{CampbellResult, Critical, campbell};
+pub use campbell::{
+    CampbellResult, Critical, MAX_CRITICAL_DAMPING_RATIO, campbell, campbell_with_damping_limit,
+};
 pub use linear::{AnalysisError, Linearization, linearize, static_equilibrium};
 pub use modal::{ModalResult, Mode, Whirl, modal};
 pub use runup::{RunUpOptions, RunUpPoint, run_up};

@@ -8,7 +8,8 @@
 //! higher mode; rigid-body modes get none).
 
 use super::beam::{BeamElement, ShearModel};
-use super::disk::{DiskSpec, Placement};
+use super::disk::{Disk, DiskSpec, Placement};
+use super::mass_properties::MassProperties;
 use super::material::MaterialSpec;
 use crate::body::flexible::NODE_DOF_NAMES;
 use crate::body::{FlexNode, FlexibleBody, NODE_DOFS};
@@ -132,6 +133,30 @@ pub struct AssembledShaft {
     pub gyroscopic: DMatrix<f64>,
 }
 
+/// A disk where it sits on its shaft.
+#[derive(Clone, Debug)]
+pub struct PlacedDisk {
+    /// Its name in the scene, if any.
+    pub name: Option<String>,
+    /// Node index.
+    pub node: usize,
+    /// Axial position of the node (m).
+    pub x: f64,
+    /// Mass and inertias.
+    pub disk: Disk,
+}
+
+/// A shaft's mass properties: the shaft alone, with its disks, and the disks.
+#[derive(Clone, Debug)]
+pub struct ShaftMassSummary {
+    /// The shaft's elements only.
+    pub shaft: MassProperties,
+    /// Shaft and disks.
+    pub rotor: MassProperties,
+    /// The disks, in the order written.
+    pub disks: Vec<PlacedDisk>,
+}
+
 impl ShaftComponent {
     fn node_of(&self, p: Placement, x: &[f64], key: &str) -> Result<usize, BuildError> {
         match (p.node, p.at) {
@@ -231,6 +256,26 @@ impl ShaftComponent {
             gyroscopic[(b + 4, b + 3)] -= props.polar;
         }
         Ok(AssembledShaft { x, mass, stiffness, geometric, gyroscopic })
+    }
+
+    /// The mass properties of the shaft alone and with its disks, and each disk on its node
+    /// (what `raceway info` reports).
+    pub fn mass_summary(&self) -> Result<ShaftMassSummary, BuildError> {
+        let with = self.assemble()?;
+        let bare = ShaftComponent { disks: Vec::new(), ..self.clone() }.assemble()?;
+        let density = self.material.resolve().map_err(|m| BuildError::at("material", m))?.density.value();
+        let mut disks = Vec::new();
+        for (i, d) in self.disks.iter().enumerate() {
+            let key = format!("disks[{i}]");
+            let node = self.node_of(d.placement(), &with.x, &key)?;
+            let disk = d.properties(density).map_err(|(k, m)| BuildError::at(&format!("{key}.{k}"), m))?;
+            disks.push(PlacedDisk { name: d.name.clone(), node, x: with.x[node], disk });
+        }
+        Ok(ShaftMassSummary {
+            shaft: MassProperties::of_matrices(&bare.mass, &bare.gyroscopic, &bare.x),
+            rotor: MassProperties::of_matrices(&with.mass, &with.gyroscopic, &with.x),
+            disks,
+        })
     }
 
     fn support_name(&self, i: usize, s: &SupportSpec) -> String {
