@@ -10,7 +10,7 @@
 //! use raceway::plot::Chart;
 //! let speed = vec![0.0, 1000.0, 2000.0, 3000.0];
 //! let f1 = vec![50.0, 49.0, 48.5, 48.0];
-//! Chart::new("Campbell diagram", "Speed [rpm]", "Frequency [Hz]")
+//! Chart::new("Campbell diagram", "speed (rpm)", "frequency (Hz)")
 //!     .line("mode 1 (BW)", speed.clone(), f1)
 //!     .dashed("1×", speed.clone(), speed.iter().map(|n| n / 60.0).collect::<Vec<_>>())
 //!     .vline(2880.0, "2880 rpm")
@@ -106,7 +106,7 @@ impl Series {
 pub struct Chart {
     /// Title above the plot; empty for none.
     pub title: String,
-    /// Axis labels, with their units (`Speed [rpm]`); empty for none.
+    /// Axis labels, with their units (`speed (rpm)`); empty for none.
     pub x_label: String,
     pub y_label: String,
     pub series: Vec<Series>,
@@ -126,7 +126,7 @@ pub struct Chart {
 }
 
 impl Chart {
-    /// An empty chart with a title and axis labels (put the unit in the label: `Speed [rpm]`).
+    /// An empty chart with a title and axis labels (put the unit in the label: `speed (rpm)`).
     pub fn new(title: &str, x_label: &str, y_label: &str) -> Self {
         Chart {
             title: title.to_string(),
@@ -158,8 +158,16 @@ impl Chart {
     }
 
     /// Adds a vertical marker line at `x`, its label (if any) written near the top of the plot.
+    /// A line at the x of an earlier one (within 1e-9 relative: two identical bearings' f_VC) is
+    /// drawn once, labelled with both (`f_VC left = f_VC right`), so one label does not hide the other.
     pub fn vline(mut self, x: f64, label: &str) -> Self {
-        self.vlines.push((x, label.to_string()));
+        let same = |x0: f64| (x0 - x).abs() <= 1e-9 * x0.abs().max(x.abs());
+        match self.vlines.iter_mut().find(|(x0, _)| same(*x0)) {
+            Some((_, l)) if label.is_empty() || l.split(" = ").any(|p| p == label) => {}
+            Some((_, l)) if l.is_empty() => *l = label.to_string(),
+            Some((_, l)) => *l = format!("{l} = {label}"),
+            None => self.vlines.push((x, label.to_string())),
+        }
         self
     }
 

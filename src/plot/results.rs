@@ -43,12 +43,16 @@ pub fn mode_shape_charts(r: &ModalResult, modes: usize) -> Vec<Chart> {
                 m.damping_ratio,
                 m.whirl.as_str()
             );
-            let c = Chart::new(&title, "axial position (mm)", "normalised displacement");
-            if m.whirl == Whirl::Axial {
-                c.line("axial u_x", x_mm.clone(), axial)
-            } else {
-                c.line("lateral", x_mm.clone(), lateral)
-            }
+            let (label, y) =
+                if m.whirl == Whirl::Axial { ("axial u_x", axial) } else { ("lateral", lateral) };
+            // zero on the axis: a near-constant shape (a rigid or axial mode) autoscaled to its
+            // own range would look like a strongly bent one (0.984 to 1.000)
+            let lo = y.iter().fold(0.0f64, |a, v| a.min(*v));
+            let hi = y.iter().fold(0.0f64, |a, v| a.max(*v));
+            let pad = 0.05 * (hi - lo).max(f64::MIN_POSITIVE);
+            Chart::new(&title, "axial position (mm)", "normalised displacement")
+                .line(label, x_mm.clone(), y)
+                .y_range(lo - pad, hi + pad)
         })
         .collect()
 }

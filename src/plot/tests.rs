@@ -340,3 +340,70 @@ fn equal_aspect_draws_a_circle_round_in_any_panel() {
         c.render_rgb(480, 360).unwrap_or_else(|e| panic!("{:?}: {e:#}", c.title));
     }
 }
+
+#[test]
+fn coinciding_vlines_are_drawn_once_with_both_labels() {
+    let c = Chart::new("spectrum", "frequency (Hz)", "amplitude")
+        .vline(477.3, "f_VC left")
+        .vline(90.0, "1×")
+        .vline(477.3, "f_VC right")
+        .vline(477.3, "f_VC right")
+        .vline(477.3 * (1.0 + 1e-12), "")
+        .vline(477.4, "other");
+    assert_eq!(
+        c.vlines,
+        vec![
+            (477.3, "f_VC left = f_VC right".to_string()),
+            (90.0, "1×".to_string()),
+            (477.4, "other".to_string())
+        ]
+    );
+}
+
+/// A modal result with one mode of the given whirl and per-node shape (the u_x or u_y entry).
+fn one_mode(whirl: raceway_core::analysis::Whirl, values: &[f64]) -> raceway_core::analysis::ModalResult {
+    use nalgebra::Complex;
+    let zero = Complex::new(0.0, 0.0);
+    let dof = if whirl == raceway_core::analysis::Whirl::Axial { 0 } else { 1 };
+    let shape = values
+        .iter()
+        .map(|v| {
+            let mut s = [zero; 5];
+            s[dof] = Complex::new(*v, 0.0);
+            s
+        })
+        .collect();
+    raceway_core::analysis::ModalResult {
+        speed_rpm: 0.0,
+        modes: vec![raceway_core::analysis::Mode {
+            frequency_hz: 1234.5,
+            damping_ratio: 0.0,
+            whirl,
+            eigenvalue: Complex::new(0.0, 1.0),
+            shape,
+        }],
+        nodes: (0..values.len()).map(|i| format!("rotor.n{i}")).collect(),
+        node_x: (0..values.len()).map(|i| 0.05 * i as f64).collect(),
+        rigid_body_roots: 0,
+        divergent_roots: Vec::new(),
+    }
+}
+
+#[test]
+fn near_constant_mode_shapes_are_drawn_from_zero() {
+    use raceway_core::analysis::Whirl;
+    // the first axial mode of a stiff shaft on a soft axial spring: u_x from 0.984 to 1
+    let axial = one_mode(Whirl::Axial, &[1.0, 0.998, 0.994, 0.99, 0.984]);
+    let c = &crate::plot::results::mode_shape_charts(&axial, 1)[0];
+    let (lo, hi) = c.y_range.expect("a y range");
+    assert!(lo < 0.0 && lo > -0.1 && hi > 1.0 && hi < 1.1, "{lo} {hi}");
+    // a bending shape with both signs keeps both in view, zero included
+    let bent = one_mode(Whirl::Forward, &[0.0, 1.0, 0.0, -0.6, 0.0]);
+    let (lo, hi) = crate::plot::results::mode_shape_charts(&bent, 1)[0].y_range.unwrap();
+    assert!(lo < -0.6 && hi > 1.0 && hi - lo < 1.8, "{lo} {hi}");
+    let dir = std::env::var_os("RACEWAY_PLOT_EXAMPLES").map(PathBuf::from);
+    if let Some(dir) = dir {
+        std::fs::create_dir_all(&dir).unwrap();
+        axial.save_png(&dir.join("axial-mode.png")).unwrap();
+    }
+}

@@ -81,9 +81,18 @@ fn expected_orders(dir: &Path, json: &serde_json::Value) -> Vec<(String, f64)> {
     for b in &info.bearings {
         let g = &b.geometry;
         let order = g.frequencies(1.0, g.free_contact_angle).varying_compliance;
-        out.push((if several { format!("f_VC {}", b.name) } else { "f_VC".to_string() }, order));
+        add_line(&mut out, if several { format!("f_VC {}", b.name) } else { "f_VC".to_string() }, order);
     }
     out
+}
+
+/// Add an expected line; one at the order of an earlier line (two identical bearings) is
+/// tracked once, named for both (`f_VC left = f_VC right`), rather than drawn twice on top.
+fn add_line(lines: &mut Vec<(String, f64)>, label: String, order: f64) {
+    match lines.iter_mut().find(|(_, o)| (*o - order).abs() <= 1e-9 * order.abs()) {
+        Some((l, _)) => *l = format!("{l} = {label}"),
+        None => lines.push((label, order)),
+    }
 }
 
 /// The order-tracking chart: for each group of cases, the waterfall's amplitude within each
@@ -439,7 +448,24 @@ fn split_csv(line: &str) -> Vec<String> {
 
 #[cfg(test)]
 mod tests {
-    use super::split_csv;
+    use super::{add_line, split_csv};
+
+    #[test]
+    fn coinciding_lines_are_tracked_once_under_both_names() {
+        let mut lines = vec![("1×".to_string(), 1.0), ("2×".to_string(), 2.0)];
+        add_line(&mut lines, "f_VC left".into(), 4.77);
+        add_line(&mut lines, "f_VC right".into(), 4.77);
+        add_line(&mut lines, "f_VC third".into(), 5.1);
+        assert_eq!(
+            lines,
+            [
+                ("1×".into(), 1.0),
+                ("2×".into(), 2.0),
+                ("f_VC left = f_VC right".into(), 4.77),
+                ("f_VC third".into(), 5.1)
+            ]
+        );
+    }
 
     #[test]
     fn csv_fields_with_quotes() {

@@ -72,7 +72,7 @@ fn chart(channel: &str, unit: &str, frequencies: &[f64], p: &Panel) -> Chart {
     if !p.title.is_empty() {
         title = format!("{title} ({})", p.title);
     }
-    let mut chart = Chart::new(&title, "Frequency [Hz]", "Speed [rpm] (spectra stacked)")
+    let mut chart = Chart::new(&title, "frequency (Hz)", "speed (rpm), spectra stacked")
         .x_range(0.0, f_end.max(1e-9))
         .y_range(lo - 0.5 * step, hi + height + 0.5 * step);
     for (speed, row) in p.speeds_rpm.iter().zip(&p.rows) {
