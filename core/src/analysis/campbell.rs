@@ -5,9 +5,10 @@
 //!
 //! Heavily damped crossings are not critical speeds: each crossing carries the damping ratio ζ
 //! of its mode there, and one with ζ ≥ [`MAX_CRITICAL_DAMPING_RATIO`] (0.5) is listed apart as
-//! damped. At ζ = 0.5 the amplification factor 1/(2ζ) of the resonance is 1: the response at
-//! the crossing is no larger than away from it, and such roots (a rigid-body mode on soft,
-//! damped supports reaches ζ ≈ 1) show no peak in an unbalance response. API 684 is stricter
+//! damped. At ζ = 0.5 the amplification factor Q = 1/(2ζ) of the resonance is 1 (the response
+//! there is no larger than the quasi-static response to the same force), and above ζ = 1/√2 a
+//! single mode's forced response has no peak at all; a rigid-body mode on soft, damped supports
+//! reaches ζ ≈ 1 and crosses 1× at a few tens of rpm. API 684 is stricter
 //! (amplification factor below 2.5, ζ > 0.2, counts as critically damped); the limit here
 //! keeps those so that a reader sees them, with their ζ, and applies the rule of their code.
 
