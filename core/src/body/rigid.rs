@@ -4,8 +4,8 @@
 //!
 //!   m·v̇ = F,    I·ω̇ + ω × (I·ω) = Rᵀ·τ,    q̇ = ½ q ⊗ (0, ω),    ṙ = v.
 
+use crate::kinematics::Kinematics;
 use crate::math::{Mat3, Quat, Vec3, quat_from_slice, quat_to_array};
-use crate::model::Kinematics;
 
 /// State entries per rigid body: r (3), q = [w, x, y, z] (4), v (3), ω_body (3).
 pub const RIGID_STATE_LEN: usize = 13;

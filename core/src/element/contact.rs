@@ -11,9 +11,11 @@
 //! Coulomb law F_t = μ·F_n·tanh(|v_t|/v_s) (v_s: the scene's `slip_velocity`). Both act at the
 //! midpoint between the two deepest points. Conversion to parry's glam types happens only here.
 
+use super::{Context, Loads, Resolver};
 use super::{ForceElement, SignalSpec, unbound};
+use crate::build_error::BuildError;
 use crate::math::{Quat, Vec3};
-use crate::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use crate::structure::BodyRef;
 use crate::units::{Damping, Dimension, Length, Velocity, parse_quantity};
 use parry3d_f64::math::Pose;
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, HalfSpace, SharedShape};

@@ -4,8 +4,9 @@
 //! nodal loads of physics-notes §6.
 
 use super::ForceElement;
+use super::{Context, Loads, Resolver};
+use crate::build_error::BuildError;
 use crate::math::{DVector, Vec3};
-use crate::model::{BuildError, Context, Loads, Resolver};
 use crate::units::Acceleration;
 use serde::{Deserialize, Serialize};
 

@@ -5,10 +5,12 @@
 //!   [F_y, F_z] = −[[k_yy, k_yz], [k_zy, k_zz]]·[u_y, u_z] − [[c_yy, c_yz], [c_zy, c_zz]]·[u̇_y, u̇_z],
 //!   F_x = −k_xx u_x − c_xx u̇_x,   M_{y,z} = −k_t θ_{y,z} − c_t θ̇_{y,z}.
 
+use super::{Context, Loads, Resolver};
 use super::{ForceElement, SignalSpec, unbound};
+use crate::build_error::BuildError;
 use crate::joint::SpeedProfile;
 use crate::math::Vec3;
-use crate::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use crate::structure::BodyRef;
 use crate::units::{AngularDamping, AngularStiffness, AngularVelocity, Damping, Stiffness};
 use serde::{Deserialize, Serialize};
 

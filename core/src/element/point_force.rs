@@ -1,9 +1,11 @@
 //! A constant force (and optional moment) on a body or node, in inertial axes, acting at the
 //! body's reference point (centre of mass or node).
 
+use super::{Context, Loads, Resolver};
 use super::{ForceElement, SignalSpec, unbound};
+use crate::build_error::BuildError;
 use crate::math::Vec3;
-use crate::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use crate::structure::BodyRef;
 use crate::units::{Force, Torque};
 use serde::{Deserialize, Serialize};
 

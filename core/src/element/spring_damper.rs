@@ -8,9 +8,12 @@
 //! where φ is the small rotation of b relative to a since the start (rigid bodies), or the
 //! difference of node tilts (nodes, attached bodies: their prescribed spin is not twisted).
 
+use super::{Context, Loads, Resolver};
 use super::{ForceElement, SignalSpec, unbound};
+use crate::build_error::BuildError;
+use crate::kinematics::Kinematics;
 use crate::math::{Quat, Vec3};
-use crate::model::{BodyRef, BuildError, Context, Kinematics, Loads, Resolver, Structure};
+use crate::structure::{BodyRef, Structure};
 use crate::units::{AngularDamping, AngularStiffness, Damping, Stiffness};
 use serde::{Deserialize, Serialize};
 

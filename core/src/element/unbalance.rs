@@ -8,10 +8,12 @@
 //! flexible body, or an attached body). The unbalance mass itself is not added to the body:
 //! give it in the body's mass if it matters.
 
+use super::{Context, Loads, Resolver};
 use super::{ForceElement, SignalSpec, unbound};
+use crate::build_error::BuildError;
 use crate::joint::SpeedProfile;
 use crate::math::Vec3;
-use crate::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use crate::structure::BodyRef;
 use crate::units::{Angle, Length, Mass, MassLength};
 use serde::{Deserialize, Serialize};
 

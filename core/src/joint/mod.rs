@@ -12,8 +12,8 @@ pub mod speed;
 
 pub use speed::{SpeedProfile, Spin};
 
+use crate::kinematics::Kinematics;
 use crate::math::{Vec3, tilt_rotation};
-use crate::model::Kinematics;
 use nalgebra::UnitQuaternion;
 
 /// Index of a speed profile in the model.

@@ -2,79 +2,14 @@
 //! names to indices, merges attached inertias, factors flexible-body mass matrices and lays
 //! out the state.
 
-use super::{BodyRef, Loads, Model, Structure, Workspace};
+use super::compiled::{ElementFilter, Model, Workspace};
 use crate::body::{FlexibleBody, RigidBody, SpinningInertia};
-use crate::element::ForceElement;
+use crate::build_error::BuildError;
+use crate::element::{ForceElement, Loads, Resolver};
 use crate::joint::{AttachedBody, SpeedProfile, SpeedRef, Spin};
+use crate::kinematics::Kinematics;
 use crate::math::DVector;
-use std::fmt;
-
-/// An error while building a model, located by a key relative to the scene table that caused
-/// it (the scene loader turns that into file, line and full key).
-#[derive(Clone, Debug, PartialEq)]
-pub struct BuildError {
-    /// Scene path of the table that caused the error, e.g. `component[2]` (set by the
-    /// builder), then a key inside it, e.g. `component[2].host`.
-    pub path: String,
-    /// What is wrong and how to fix it.
-    pub message: String,
-}
-
-impl BuildError {
-    /// An error about `key` of the table being built (empty key: the table itself).
-    pub fn at(key: &str, message: impl Into<String>) -> Self {
-        BuildError { path: key.to_string(), message: message.into() }
-    }
-    fn within(mut self, origin: &str) -> Self {
-        self.path = if self.path.is_empty() {
-            origin.to_string()
-        } else if origin.is_empty() {
-            self.path
-        } else {
-            format!("{origin}.{}", self.path)
-        };
-        self
-    }
-}
-
-impl fmt::Display for BuildError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() {
-            write!(f, "{}", self.message)
-        } else {
-            write!(f, "`{}`: {}", self.path, self.message)
-        }
-    }
-}
-impl std::error::Error for BuildError {}
-
-/// Name lookups available to elements while they bind (`ForceElement::bind`).
-pub struct Resolver<'a> {
-    structure: &'a mut Structure,
-}
-
-impl Resolver<'_> {
-    /// Resolve a body name (`ground`, a rigid or attached body, or `flex.node`). The error
-    /// names the valid choices.
-    pub fn body(&self, key: &str, name: &str) -> Result<BodyRef, BuildError> {
-        self.structure.find(name).ok_or_else(|| {
-            let names = self.structure.body_names();
-            let shown: Vec<_> = names.iter().take(12).map(|n| format!("`{n}`")).collect();
-            let more =
-                if names.len() > 12 { format!(" and {} more", names.len() - 12) } else { String::new() };
-            BuildError::at(key, format!("no body named `{name}`: valid names are {}{more}", shown.join(", ")))
-        })
-    }
-    /// The structure built so far (all bodies exist when elements bind).
-    pub fn structure(&self) -> &Structure {
-        self.structure
-    }
-    /// Register a speed profile and return its index.
-    pub fn add_speed(&mut self, p: SpeedProfile) -> SpeedRef {
-        self.structure.speeds.push(p);
-        self.structure.speeds.len() - 1
-    }
-}
+use crate::structure::{BodyRef, Structure};
 
 /// What a model is built for. Components whose fast internal dynamics a linearised analysis
 /// cannot take (a dynamic ball bearing's free balls and cage) build a quasi-static equivalent
@@ -287,7 +222,7 @@ impl ModelBuilder {
         let mut element_names = Vec::with_capacity(self.elements.len());
         let mut seen: Vec<(String, String)> = Vec::new();
         for (i, (mut e, origin)) in self.elements.into_iter().enumerate() {
-            let mut r = Resolver { structure: s };
+            let mut r = Resolver::new(s);
             e.bind(&mut r).map_err(|err| err.within(&origin))?;
             let name = match e.name() {
                 Some(n) if !n.is_empty() => n.to_string(),
@@ -307,8 +242,8 @@ impl ModelBuilder {
         let element_signals = elements.iter().map(|e| e.signals()).collect();
         let s = self.structure;
         let ws = Workspace {
-            rigid_kin: vec![super::Kinematics::GROUND; s.rigid.len()],
-            attached_kin: vec![super::Kinematics::GROUND; s.attached.len()],
+            rigid_kin: vec![Kinematics::GROUND; s.rigid.len()],
+            attached_kin: vec![Kinematics::GROUND; s.attached.len()],
             spins: vec![Spin::default(); s.speeds.len()],
             loads: Loads::for_structure(&s),
             flex_rhs: s.flex.iter().map(|f| DVector::zeros(f.dofs())).collect(),
@@ -320,7 +255,7 @@ impl ModelBuilder {
             element_signals,
             ws,
             evaluations: 0,
-            elements_on: super::ElementFilter::All,
+            elements_on: ElementFilter::All,
         })
     }
 }

@@ -2,7 +2,8 @@
 //! in a `ModelBuilder` (a shaft, a disk, a bearing, a spring, ...). Plugins add components by
 //! implementing this trait with `#[typetag::serde(name = "...")]`.
 
-use super::{BuildError, ModelBuilder};
+use super::ModelBuilder;
+use crate::build_error::BuildError;
 use std::fmt::Debug;
 
 /// A scene component.

@@ -2,10 +2,11 @@
 //! what it writes (`Loads`: force and torque on each body, generalised forces on flexible
 //! bodies).
 
-use super::{BodyRef, Kinematics, Structure};
 use crate::body::NODE_DOFS;
 use crate::joint::Spin;
+use crate::kinematics::Kinematics;
 use crate::math::{DVector, Vec3};
+use crate::structure::{BodyRef, Structure};
 
 /// Read-only view of the system at one instant, handed to every force element.
 pub struct Context<'a> {
