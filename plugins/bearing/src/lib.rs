@@ -10,9 +10,10 @@
 //! - [`traction_equilibrium`]: the steady state of a ball under pure axial load with its friction
 //!   from the traction law (no raceway-control hypothesis), the dynamic bearing's reference;
 //! - [`broad_phase`]: which balls need the pocket narrow phase;
+//! - [`thrust`]: which way of shaft thrust a bearing carries (read by every model above);
+//! - [`spring_element`]: the spring's force element `ball_bearing_spring`;
 //! - [`component`]: the scene component `angular_contact_ball_bearing` (spring or dynamic) and
-//!   the spring's force element `ball_bearing_spring`, and the scene reader used by
-//!   `raceway quasistatic`.
+//!   the scene reader used by `raceway quasistatic`.
 
 #![warn(missing_docs)]
 
@@ -22,11 +23,15 @@ pub mod dynamics;
 pub mod geometry;
 pub mod quasistatic;
 pub mod spring;
+pub mod spring_element;
+pub mod thrust;
 pub mod traction_equilibrium;
 
-pub use component::{BallBearingComponent, BallBearingSpring};
+pub use component::BallBearingComponent;
 pub use geometry::BearingGeometry;
 pub use quasistatic::{
     JonesHarris, JonesHarrisOptions, Operating, QuasiStaticSolution, RacewayControl, RingDof,
 };
 pub use spring::SpringModel;
+pub use spring_element::BallBearingSpring;
+pub use thrust::ThrustDirection;

@@ -41,8 +41,8 @@ pub mod land;
 pub mod pocket;
 pub mod race;
 
-use crate::component::ThrustDirection;
 use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, LubricantSpec, TABLE_NODES};
+use crate::thrust::ThrustDirection;
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::math::Vec3;
 use raceway_core::model::{BodyRef, BuildError, Context, Kinematics, Resolver};

@@ -1,0 +1,179 @@
+//! The dynamic bearing's expansion (paper Eqs. 1–32, [`crate::dynamics`]): the inner ring as an
+//! attached body on its node, every ball and the cage as rigid bodies started from the
+//! Jones–Harris solution, and the four contact elements.
+
+use super::{BallBearingComponent, build_error};
+use crate::dynamics::land::CageLandContact;
+use crate::dynamics::pocket::BallPocketContact;
+use crate::dynamics::race::{BallRaceContact, Race};
+use crate::dynamics::{BearingBodies, BearingData, DynamicsSpec};
+use crate::quasistatic::{Operating, RingDof};
+use raceway_core::body::RigidBody;
+use raceway_core::math::{Mat3, Quat, Vec3};
+use raceway_core::model::{BodyRef, BuildError, ModelBuilder};
+
+impl BallBearingComponent {
+    /// The bearing data every dynamic element carries.
+    pub(super) fn bearing_data(&self, dy: &DynamicsSpec) -> BearingData {
+        BearingData {
+            thrust_direction: self.thrust_direction,
+            geometry: self.geometry.clone(),
+            cage: self.cage.clone(),
+            ball_material: self.ball_material.clone(),
+            race_material: self.race_material.clone(),
+            lubricant: self.lubricant,
+            hertz: self.hertz,
+            dynamics: dy.clone(),
+        }
+    }
+
+    /// The inner ring as an attached body on the node (its inertia from `dynamics.inner_ring`).
+    pub(super) fn add_inner_ring(
+        &self,
+        b: &mut ModelBuilder,
+        node_name: &str,
+        dy: &DynamicsSpec,
+    ) -> Result<String, BuildError> {
+        let host = b
+            .structure()
+            .find(node_name)
+            .ok_or_else(|| BuildError::at("node", format!("no node named `{node_name}`")))?;
+        let ring_name = format!("{}_inner_ring", self.name);
+        let (m, ip, id) = dy.inner_ring.map_or((0.0, 0.0, 0.0), |r| {
+            (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value())
+        });
+        b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
+            e.path = if e.path.is_empty() {
+                "dynamics.inner_ring".into()
+            } else {
+                format!("dynamics.inner_ring.{}", e.path)
+            };
+            e
+        })?;
+        Ok(ring_name)
+    }
+
+    /// Expand into the dynamic bearing: inner ring on the node, balls and cage as bodies started
+    /// from the Jones–Harris solution, and the contact elements.
+    pub(super) fn build_dynamic(
+        &self,
+        b: &mut ModelBuilder,
+        node_name: &str,
+        dy: &DynamicsSpec,
+    ) -> Result<(), BuildError> {
+        let g = self.geometry().map_err(build_error)?;
+        if g.cage.is_none() {
+            return Err(BuildError::at(
+                "cage",
+                "a dynamic bearing needs a `cage` table (inner_diameter, outer_diameter, width, guide_clearance, pocket_clearance)",
+            ));
+        }
+        let host = b.structure().find(node_name).ok_or_else(|| {
+            let hint = match b.structure().node_names_hint(12) {
+                None => "no shaft is defined before this bearing: list the shaft first".to_string(),
+                Some(nodes) => format!("nodes defined so far are {nodes}"),
+            };
+            BuildError::at("node", format!("no node named `{node_name}`: {hint}"))
+        })?;
+        let BodyRef::Node { flex, node } = host else {
+            return Err(BuildError::at(
+                "node",
+                "a ball bearing sits on a flexible-body node, written `body.node`",
+            ));
+        };
+        let Some(speed) = b.structure().speed_of(host) else {
+            return Err(BuildError::at(
+                "node",
+                format!("the inner ring spins with its node: give the body of `{node_name}` a `speed`"),
+            ));
+        };
+        let w0 = b.structure().speeds[speed].at(0.0).speed;
+        let op_speed = self.quasistatic.speed.map_or(w0, |s| s.value());
+        // With a displacement hint for the node (a run from the static equilibrium) the balls
+        // are placed for that ring displacement; otherwise at the `quasistatic` operating point.
+        let hint = b.flex_hint(flex).map(|q| {
+            let o = node * 5;
+            [q[o], q[o + 1], q[o + 2], q[o + 3], q[o + 4]]
+        });
+        let op = match hint {
+            Some(q) => Operating { speed: op_speed, dofs: q.map(RingDof::Displacement) },
+            None => self.operating(op_speed).map_err(build_error)?,
+        };
+        // `dy` is resolved: a force preload is its shift already (no second static solve)
+        let jh =
+            self.jones_harris_shifted(dy.preload_shift.map_or(0.0, |l| l.value())).map_err(build_error)?;
+        let sol = jh.solve(&op).map_err(|e| {
+            BuildError::at(
+                "quasistatic",
+                format!("the initial state (Jones–Harris at the `quasistatic` operating point) failed: {e}"),
+            )
+        })?;
+        let ring_name = self.add_inner_ring(b, node_name, dy)?;
+        if dy.initial.place_ring && hint.is_none() {
+            b.set_node_displacement(flex, node, &sol.ring_displacement);
+        }
+        let outer_ring = dy.outer_ring.clone().unwrap_or_else(|| "ground".into());
+        let centre = match b.structure().find(&outer_ring) {
+            Some(BodyRef::Ground) => b.structure().flex[flex].nodes[node].position,
+            Some(BodyRef::Rigid(i)) => b.structure().rigid[i].position,
+            _ => {
+                return Err(BuildError::at(
+                    "dynamics.outer_ring",
+                    format!("`{outer_ring}` is not `ground` or a rigid body defined before this bearing"),
+                ));
+            }
+        };
+        // Balls at the Jones–Harris positions: outer groove centre (−s l_o sin α0, d_m/2 − l_o cos α0)
+        // in the ball's load plane, plus (s X1, X2).
+        let s = self.thrust_direction.sense();
+        let lo = (g.outer_conformity - 0.5) * g.ball_diameter - g.race_clearance.1;
+        let (sa, ca) = g.free_contact_angle.sin_cos();
+        let mut ball_names = Vec::with_capacity(g.ball_count);
+        let mut mean_axial = 0.0;
+        for (j, ball) in sol.balls.iter().enumerate() {
+            let axial = -s * lo * sa + s * ball.x1;
+            let radial = 0.5 * g.pitch_diameter - lo * ca + ball.x2;
+            mean_axial += axial / g.ball_count as f64;
+            let (sp, cp) = ball.azimuth.sin_cos();
+            let name = format!("{}_ball{j}", self.name);
+            let inertia = Mat3::identity() * g.ball_inertia;
+            let mut body = RigidBody::new(&name, g.ball_mass, inertia)
+                .map_err(|e| BuildError::at("ball_material", e))?;
+            body.position = centre + Vec3::new(axial, radial * cp, radial * sp);
+            body.velocity = Vec3::new(0.0, -sp, cp) * (ball.orbital_speed * radial);
+            body.angular_velocity = Vec3::new(ball.orbital_speed, 0.0, 0.0) + Vec3::from(ball.spin_vector);
+            body.spinning = true;
+            b.add_rigid(body)?;
+            ball_names.push(name);
+        }
+        let (mc, ipc, idc) = crate::dynamics::cage_inertia(&g).expect("cage checked above");
+        let cage_name = format!("{}_cage", self.name);
+        let mut cage = RigidBody::new(&cage_name, mc, Mat3::from_diagonal(&Vec3::new(ipc, idc, idc)))
+            .map_err(|e| BuildError::at("cage", e))?;
+        cage.position = centre + Vec3::new(mean_axial, 0.0, 0.0);
+        // pocket j sits at azimuth 2πj/Z of the cage; turn the cage onto ball 0
+        let phase = sol.balls.first().map_or(0.0, |b| b.azimuth);
+        cage.orientation = Quat::from_axis_angle(&Vec3::x_axis(), phase);
+        cage.angular_velocity = Vec3::new(sol.cage_speed, 0.0, 0.0);
+        cage.spinning = true;
+        b.add_rigid(cage)?;
+        let bodies = BearingBodies { balls: ball_names, cage: cage_name, inner_ring: ring_name, outer_ring };
+        let data = self.bearing_data(dy);
+        let n = &self.name;
+        b.add_element(Box::new(BallRaceContact::new(
+            format!("{n}.inner_race"),
+            Race::Inner,
+            bodies.clone(),
+            data.clone(),
+        )));
+        b.add_element(Box::new(BallRaceContact::new(
+            format!("{n}.outer_race"),
+            Race::Outer,
+            bodies.clone(),
+            data.clone(),
+        )));
+        b.add_element(Box::new(BallPocketContact::new(format!("{n}.pockets"), bodies.clone(), data.clone())));
+        b.add_element(Box::new(CageLandContact::new(format!("{n}.land"), bodies, data)));
+        Ok(())
+    }
+}
