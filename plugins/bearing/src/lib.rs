@@ -11,6 +11,8 @@
 //!   from the traction law (no raceway-control hypothesis), the dynamic bearing's reference;
 //! - [`broad_phase`]: which balls need the pocket narrow phase;
 //! - [`thrust`]: which way of shaft thrust a bearing carries (read by every model above);
+//! - [`prepared`]: a bearing prepared once (geometry, resolved preload, Jones–Harris), shared
+//!   by the elements of its component;
 //! - [`spring_element`]: the spring's force element `ball_bearing_spring`;
 //! - [`component`]: the scene component `angular_contact_ball_bearing` (spring or dynamic) and
 //!   the scene reader used by `raceway quasistatic`.
@@ -19,8 +21,10 @@
 
 pub mod broad_phase;
 pub mod component;
+mod component_made;
 pub mod dynamics;
 pub mod geometry;
+pub mod prepared;
 pub mod quasistatic;
 pub mod spring;
 pub mod spring_element;
@@ -29,6 +33,7 @@ pub mod traction_equilibrium;
 
 pub use component::BallBearingComponent;
 pub use geometry::BearingGeometry;
+pub use prepared::{Preload, PreparedBearing};
 pub use quasistatic::{
     JonesHarris, JonesHarrisOptions, Operating, QuasiStaticSolution, RacewayControl, RingDof,
 };

@@ -4,21 +4,16 @@
 //! angle) and contact damping c δ̇_j on loaded balls. The component
 //! `angular_contact_ball_bearing` adds it for a bearing without a `dynamics` table.
 
-use crate::geometry::{BearingGeometry, GeometryError, GeometrySpec};
+use crate::component_made::component_made_serde;
+use crate::prepared::PreparedBearing;
 use crate::spring::SpringModel;
-use crate::thrust::ThrustDirection;
 use raceway_core::element::{ForceElement, SignalSpec};
-use raceway_core::fem::material::MaterialSpec;
 use raceway_core::joint::SpeedProfile;
 use raceway_core::math::Vec3;
-use raceway_core::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use raceway_core::model::{BodyRef, BuildError, Context, Loads, ModelBuilder, Structure};
 use raceway_core::units::{Damping, Length};
-use raceway_tribology::hertz::HertzMethod;
 use serde::{Deserialize, Serialize};
-
-fn build_error(e: GeometryError) -> BuildError {
-    BuildError::at(&e.key, e.message)
-}
+use std::sync::Arc;
 
 /// Options of the spring element.
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
@@ -40,79 +35,58 @@ pub struct SpringOptions {
     pub preload_shift: Option<Length>,
 }
 
-#[derive(Clone, Debug)]
-pub(crate) struct Bound {
+/// The 5-DOF nonlinear spring bearing (notes §3.1) between a rotor node and ground, made by
+/// the component bound to its node.
+#[derive(Debug)]
+pub struct BallBearingSpring {
+    /// Name (the component's).
+    pub name: Option<String>,
+    /// Varying compliance, damping, speed.
+    pub spring: SpringOptions,
+    /// The bearing, prepared by the component.
+    pub bearing: Arc<PreparedBearing>,
     node: BodyRef,
     flex: usize,
     index: usize,
     speed: Option<usize>,
     model: SpringModel,
+    last: [f64; 5],
 }
 
-/// The 5-DOF nonlinear spring bearing (notes §3.1) between a rotor node and ground.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct BallBearingSpring {
-    /// Optional name.
-    #[serde(default)]
-    pub name: Option<String>,
-    /// Node of the inner ring, `body.node`.
-    pub body: String,
-    /// Thrust direction carried.
-    #[serde(default)]
-    pub thrust_direction: ThrustDirection,
-    /// Rolling geometry.
-    pub geometry: GeometrySpec,
-    /// Ball material.
-    #[serde(default)]
-    pub ball_material: Option<MaterialSpec>,
-    /// Ring material.
-    #[serde(default)]
-    pub race_material: Option<MaterialSpec>,
-    /// Hertz solution.
-    #[serde(default)]
-    pub hertz: HertzMethod,
-    /// Varying compliance, damping, speed.
-    #[serde(default)]
-    pub spring: SpringOptions,
-    #[serde(skip)]
-    pub(crate) from_component: bool,
-    #[serde(skip)]
-    pub(crate) bound: Option<Bound>,
-    #[serde(skip)]
-    pub(crate) last: [f64; 5],
+component_made_serde!(BallBearingSpring, "ball_bearing_spring", "without a `dynamics` table");
+
+/// A body of the structure built so far by name, with the valid names in the error (as the
+/// engine's `Resolver::body`).
+fn find_body(s: &Structure, key: &str, name: &str) -> Result<BodyRef, BuildError> {
+    s.find(name).ok_or_else(|| {
+        let names = s.body_names();
+        let shown: Vec<_> = names.iter().take(12).map(|n| format!("`{n}`")).collect();
+        let more = if names.len() > 12 { format!(" and {} more", names.len() - 12) } else { String::new() };
+        BuildError::at(key, format!("no body named `{name}`: valid names are {}{more}", shown.join(", ")))
+    })
 }
 
 impl BallBearingSpring {
-    fn geometry(&self) -> Result<BearingGeometry, GeometryError> {
-        BearingGeometry::new(
-            &self.geometry,
-            None,
-            self.ball_material.as_ref(),
-            self.race_material.as_ref(),
-            None,
-            self.hertz,
-        )
-    }
-}
-
-#[typetag::serde(name = "ball_bearing_spring")]
-impl ForceElement for BallBearingSpring {
-    fn name(&self) -> Option<&str> {
-        self.name.as_deref()
-    }
-    fn bind(&mut self, r: &mut Resolver) -> Result<(), BuildError> {
-        let key = if self.from_component { "node" } else { "body" };
-        let node = r.body(key, &self.body)?;
-        let BodyRef::Node { flex, node: index } = node else {
+    /// The spring of `bearing` on the node named `node` (key `node` of the component table),
+    /// bound now: the node must exist, and a `spring.speed` is registered with the builder.
+    pub(crate) fn new(
+        name: String,
+        node: &str,
+        spring: SpringOptions,
+        bearing: Arc<PreparedBearing>,
+        b: &mut ModelBuilder,
+    ) -> Result<Self, BuildError> {
+        let key = "node";
+        let node_ref = find_body(b.structure(), key, node)?;
+        let BodyRef::Node { flex, node: index } = node_ref else {
             return Err(BuildError::at(
                 key,
                 "a ball bearing sits on a flexible-body node, written `body.node`",
             ));
         };
-        let g = self.geometry().map_err(build_error)?;
-        let mut model = SpringModel::new(&g, self.thrust_direction.sense());
-        model.preload_shift = self.spring.preload_shift.map_or(0.0, |l| l.value());
+        let g = bearing.geometry();
+        let mut model = SpringModel::new(g, bearing.sense());
+        model.preload_shift = spring.preload_shift.map_or(0.0, |l| l.value());
         if !model.preload_shift.is_finite() || model.preload_shift.abs() > g.centre_distance {
             return Err(BuildError::at(
                 "spring.preload_shift",
@@ -122,50 +96,64 @@ impl ForceElement for BallBearingSpring {
                 ),
             ));
         }
-        let speed = match (self.spring.speed, r.structure().speed_of(node)) {
-            (Some(p), _) => Some(r.add_speed(p)),
+        let speed = match (spring.speed, b.structure().speed_of(node_ref)) {
+            (Some(p), _) => Some(b.add_speed(p)),
             (None, s) => s,
         };
-        if self.spring.varying_compliance && speed.is_none() {
+        if spring.varying_compliance && speed.is_none() {
             return Err(BuildError::at(
                 "spring.varying_compliance",
                 "varying compliance needs a speed: give `spring.speed` or a spinning host body",
             ));
         }
-        if let Some(c) = self.spring.damping
+        if let Some(c) = spring.damping
             && (c.value().is_nan() || c.value() < 0.0)
         {
             return Err(BuildError::at("spring.damping", "must not be negative"));
         }
-        self.bound = Some(Bound { node, flex, index, speed, model });
-        Ok(())
+        Ok(BallBearingSpring {
+            name: Some(name),
+            spring,
+            bearing,
+            node: node_ref,
+            flex,
+            index,
+            speed,
+            model,
+            last: [0.0; 5],
+        })
+    }
+}
+
+#[typetag::serde(name = "ball_bearing_spring")]
+impl ForceElement for BallBearingSpring {
+    fn name(&self) -> Option<&str> {
+        self.name.as_deref()
     }
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
-        let Some(b) = &self.bound else { return };
-        let o = b.index * 5;
-        let (qs, vs) = (&ctx.flex_q(b.flex)[o..o + 5], &ctx.flex_v(b.flex)[o..o + 5]);
+        let o = self.index * 5;
+        let (qs, vs) = (&ctx.flex_q(self.flex)[o..o + 5], &ctx.flex_v(self.flex)[o..o + 5]);
         let q = [qs[0], qs[1], qs[2], qs[3], qs[4]];
-        let cage = match (self.spring.varying_compliance, b.speed) {
-            (true, Some(p)) => b.model.cage_ratio * ctx.spin(p).angle,
+        let cage = match (self.spring.varying_compliance, self.speed) {
+            (true, Some(p)) => self.model.cage_ratio * ctx.spin(p).angle,
             _ => 0.0,
         };
-        let mut f = b.model.evaluate(&q, cage).force;
+        let mut f = self.model.evaluate(&q, cage).force;
         if let Some(c) = self.spring.damping {
             let v = [vs[0], vs[1], vs[2], vs[3], vs[4]];
-            b.model.damping_force(&q, &v, cage, c.value(), &mut f);
+            self.model.damping_force(&q, &v, cage, c.value(), &mut f);
         }
         self.last = f;
-        loads.add(b.node, Vec3::new(f[0], f[1], f[2]), Vec3::new(0.0, f[3], f[4]));
+        loads.add(self.node, Vec3::new(f[0], f[1], f[2]), Vec3::new(0.0, f[3], f[4]));
     }
     fn potential_energy(&self, ctx: &Context) -> f64 {
-        let Some(b) = &self.bound else { return 0.0 };
-        let o = b.index * 5;
-        let qs = &ctx.flex_q(b.flex)[o..o + 5];
-        let cage = match (self.spring.varying_compliance, b.speed) {
-            (true, Some(p)) => b.model.cage_ratio * ctx.spin(p).angle,
+        let o = self.index * 5;
+        let qs = &ctx.flex_q(self.flex)[o..o + 5];
+        let cage = match (self.spring.varying_compliance, self.speed) {
+            (true, Some(p)) => self.model.cage_ratio * ctx.spin(p).angle,
             _ => 0.0,
         };
-        b.model.energy(&[qs[0], qs[1], qs[2], qs[3], qs[4]], cage)
+        self.model.energy(&[qs[0], qs[1], qs[2], qs[3], qs[4]], cage)
     }
     fn signals(&self) -> Vec<SignalSpec> {
         SignalSpec::node_load()

@@ -33,7 +33,7 @@
 //! Jones–Harris: β and M_g have the signs of [`crate::quasistatic::BallSolution`]'s (Harris':
 //! β > 0, and M_g < 0 for a positive shaft speed).
 
-use crate::dynamics::{BearingData, groove_centre, strip_weights};
+use crate::dynamics::{PreparedDynamics, groove_centre, strip_weights};
 use crate::geometry::BearingGeometry;
 use crate::quasistatic::{QuasiStaticError, QuasiStaticSolution};
 use raceway_core::math::{DMatrix, DVector, Vec3};
@@ -100,7 +100,7 @@ struct Groove {
 
 struct Problem<'a> {
     g: BearingGeometry,
-    data: &'a BearingData,
+    data: &'a PreparedDynamics,
     grooves: [Groove; 2],
     sense: f64,
     speed: f64,
@@ -152,10 +152,10 @@ impl Problem<'_> {
         let u_ball = (v_ball + omega.cross(&r0) - orbit_point(&r0)).dot(&e_t);
         let u_ring = (ring_velocity(&(centre + r0)) - orbit_point(&r0)).dot(&e_t);
         let entrainment = 0.5 * (u_ball + u_ring).abs();
-        let law = &self.data.dynamics.traction;
+        let law = &self.data.spec.traction;
         let film = if law.uses_film() && entrainment > 0.0 {
             self.data
-                .dynamics
+                .spec
                 .film
                 .thickness(&FilmInput {
                     contact: hertz,
@@ -229,32 +229,26 @@ impl Problem<'_> {
     }
 }
 
-/// The traction-consistent steady state of the bearing `data` at shaft speed `speed` (rad/s)
-/// under the axial force `axial_load` (N, global x) on the inner ring, found by Newton's method
-/// from `start`, a Jones–Harris solution at the same load and speed (any control).
+/// The traction-consistent steady state of the prepared bearing `data` (its preload already a
+/// shift, its traction law given its lubricant) at shaft speed `speed` (rad/s) under the axial
+/// force `axial_load` (N, global x) on the inner ring, found by Newton's method from `start`, a
+/// Jones–Harris solution at the same load and speed (any control).
 pub fn axial_traction_equilibrium(
-    data: &BearingData,
+    data: &PreparedDynamics,
     speed: f64,
     axial_load: f64,
     start: &QuasiStaticSolution,
 ) -> Result<TractionEquilibrium, QuasiStaticError> {
     let fail = |m: String| QuasiStaticError::NoConvergence(m);
     let invalid = |m: String| QuasiStaticError::Invalid(m);
-    let g = data.geometry().map_err(|e| invalid(format!("`{}`: {}", e.key, e.message)))?;
-    let dy = &data.dynamics;
+    let g = data.geometry().clone();
+    let dy = &data.spec;
     if !(1..=200).contains(&dy.strips) {
         return Err(invalid("`dynamics.strips`: use 1 to 200 strips per contact ellipse".into()));
     }
-    if dy.preload.is_some() && dy.preload_shift.is_none() {
-        return Err(invalid(
-            "`dynamics.preload`: give the shift it makes (`preload_shift`; the component's \
-             `traction_equilibrium` resolves it)"
-                .into(),
-        ));
-    }
-    let sense = data.thrust_direction.sense();
+    let sense = data.bearing.sense();
     let d = g.ball_diameter;
-    let shift = dy.preload_shift.map_or(0.0, |l| l.value());
+    let shift = data.bearing.preload_shift;
     if !(shift.is_finite() && shift.abs() <= g.centre_distance) {
         return Err(invalid(format!(
             "`dynamics.preload_shift` must be smaller than the curvature-centre distance A0 = {:.4} mm",

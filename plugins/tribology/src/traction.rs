@@ -26,6 +26,17 @@ use crate::quantities::PressureViscosity;
 use raceway_core::units::{Pressure, Velocity, Viscosity};
 use serde::{Deserialize, Serialize};
 use std::fmt::Debug;
+use std::sync::Arc;
+
+/// The lubricant of the contacts a law is used for (SI): what a law that needs the oil's
+/// viscosity reads when its own scene table leaves it out ([`TractionLaw::for_lubricant`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lubricant {
+    /// Dynamic viscosity η0 at ambient pressure (Pa s).
+    pub viscosity: f64,
+    /// Pressure–viscosity coefficient α_p (1/Pa).
+    pub pressure_viscosity: f64,
+}
 
 /// What a traction law is told about one contact point (or strip).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -62,6 +73,15 @@ pub trait TractionLaw: Send + Sync + Debug {
     /// handed 0 there: the caller then skips the film computation in its force evaluation.
     fn uses_film(&self) -> bool {
         true
+    }
+
+    /// This law for contacts lubricated by `lubricant`: a law that reads the oil's properties
+    /// returns a copy that takes them from `lubricant` wherever its own scene table left them
+    /// out (a value the scene gives wins). None (the default): the law reads no lubricant, use
+    /// it as it is. A bearing calls this once, when it is prepared, with its own lubricant, so
+    /// the oil is written once per bearing.
+    fn for_lubricant(&self, _lubricant: &Lubricant) -> Option<Arc<dyn TractionLaw>> {
+        None
     }
 }
 
@@ -453,7 +473,9 @@ fn default_limiting_coefficient() -> f64 {
 ///
 /// At small slip this is Newtonian (μ ≈ η·|v_s|/(h·p)); at large slip the logarithmic Eyring
 /// growth is capped at μ = Λ. Without film (h ≤ 0) μ = Λ; without pressure μ⃗ = 0.
-/// Defaults: η0 = 0.033 Pa s and α_p = 1.28e-8 1/Pa (the paper's oil, notes §8); τ0 = 5 MPa
+/// η0 and α_p left out are the lubricant's of the bearing the law is used in
+/// ([`TractionLaw::for_lubricant`]); used alone, the paper's oil: η0 = 0.033 Pa s and
+/// α_p = 1.28e-8 1/Pa (notes §8). Defaults: τ0 = 5 MPa
 /// and Λ = 0.08 are implementer choices of the usual order for mineral oils at room
 /// temperature (the notes give none). The Barus law overestimates η above ≈ 0.5 GPa; the
 /// Eyring form makes τ only logarithmically sensitive to that.
@@ -465,12 +487,13 @@ fn default_limiting_coefficient() -> f64 {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Eyring {
-    /// Ambient-pressure viscosity η0 (default "0.033 Pa s").
-    #[serde(default = "default_eta0")]
-    pub viscosity: Viscosity,
-    /// Barus pressure–viscosity coefficient α_p (default "1.28e-8 1/Pa").
-    #[serde(default = "default_alpha_p")]
-    pub pressure_viscosity: PressureViscosity,
+    /// Ambient-pressure viscosity η0 (default: the bearing's lubricant, else "0.033 Pa s").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub viscosity: Option<Viscosity>,
+    /// Barus pressure–viscosity coefficient α_p (default: the bearing's lubricant, else
+    /// "1.28e-8 1/Pa").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pressure_viscosity: Option<PressureViscosity>,
     /// Eyring stress τ0 (default "5 MPa").
     #[serde(default = "default_eyring_stress")]
     pub eyring_stress: Pressure,
@@ -485,8 +508,8 @@ pub struct Eyring {
 impl Default for Eyring {
     fn default() -> Self {
         Eyring {
-            viscosity: default_eta0(),
-            pressure_viscosity: default_alpha_p(),
+            viscosity: None,
+            pressure_viscosity: None,
             eyring_stress: default_eyring_stress(),
             limiting_shear_coefficient: default_limiting_coefficient(),
             regularisation_speed: default_v_reg_lubricated(),
@@ -501,7 +524,9 @@ impl Eyring {
         if h.is_nan() || h <= 0.0 {
             return tau_l;
         }
-        let eta = self.viscosity.value() * (self.pressure_viscosity.value() * p.max(0.0)).exp();
+        let eta0 = self.viscosity.unwrap_or_else(default_eta0).value();
+        let alpha = self.pressure_viscosity.unwrap_or_else(default_alpha_p).value();
+        let eta = eta0 * (alpha * p.max(0.0)).exp();
         let tau0 = self.eyring_stress.value();
         let tau_e = tau0 * (eta * u.abs() / h / tau0).asinh();
         tau_e.min(tau_l)
@@ -518,6 +543,16 @@ impl TractionLaw for Eyring {
         oppose(input.slip_velocity, self.regularisation_speed.value(), |w| {
             self.shear_stress(w, p, input.film_thickness) / p
         })
+    }
+
+    fn for_lubricant(&self, lubricant: &Lubricant) -> Option<Arc<dyn TractionLaw>> {
+        Some(Arc::new(Eyring {
+            viscosity: Some(self.viscosity.unwrap_or(Viscosity::si(lubricant.viscosity))),
+            pressure_viscosity: Some(
+                self.pressure_viscosity.unwrap_or(PressureViscosity::si(lubricant.pressure_viscosity)),
+            ),
+            ..*self
+        }))
     }
 }
 

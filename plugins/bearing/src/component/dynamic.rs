@@ -2,38 +2,27 @@
 //! attached body on its node, every ball and the cage as rigid bodies started from the
 //! Jones–Harris solution, and the four contact elements.
 
-use super::{BallBearingComponent, build_error};
+use super::BallBearingComponent;
+use crate::broad_phase::BroadPhase;
 use crate::dynamics::land::CageLandContact;
 use crate::dynamics::pocket::BallPocketContact;
 use crate::dynamics::race::{BallRaceContact, Race};
-use crate::dynamics::{BearingBodies, BearingData, DynamicsSpec};
+use crate::dynamics::{BoundBodies, DynamicsSpec, PreparedDynamics, RingFrame};
 use crate::quasistatic::{Operating, RingDof};
 use raceway_core::body::RigidBody;
 use raceway_core::math::{Mat3, Quat, Vec3};
 use raceway_core::model::{BodyRef, BuildError, ModelBuilder};
+use std::sync::Arc;
 
 impl BallBearingComponent {
-    /// The bearing data every dynamic element carries.
-    pub(super) fn bearing_data(&self, dy: &DynamicsSpec) -> BearingData {
-        BearingData {
-            thrust_direction: self.thrust_direction,
-            geometry: self.geometry.clone(),
-            cage: self.cage.clone(),
-            ball_material: self.ball_material.clone(),
-            race_material: self.race_material.clone(),
-            lubricant: self.lubricant,
-            hertz: self.hertz,
-            dynamics: dy.clone(),
-        }
-    }
-
-    /// The inner ring as an attached body on the node (its inertia from `dynamics.inner_ring`).
+    /// The inner ring as an attached body on the node (its inertia from `dynamics.inner_ring`):
+    /// returns the node and the ring.
     pub(super) fn add_inner_ring(
         &self,
         b: &mut ModelBuilder,
         node_name: &str,
         dy: &DynamicsSpec,
-    ) -> Result<String, BuildError> {
+    ) -> Result<(BodyRef, BodyRef), BuildError> {
         let host = b
             .structure()
             .find(node_name)
@@ -42,7 +31,7 @@ impl BallBearingComponent {
         let (m, ip, id) = dy.inner_ring.map_or((0.0, 0.0, 0.0), |r| {
             (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value())
         });
-        b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
+        let ring = b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
             e.path = if e.path.is_empty() {
                 "dynamics.inner_ring".into()
             } else {
@@ -50,7 +39,7 @@ impl BallBearingComponent {
             };
             e
         })?;
-        Ok(ring_name)
+        Ok((host, ring))
     }
 
     /// Expand into the dynamic bearing: inner ring on the node, balls and cage as bodies started
@@ -59,9 +48,10 @@ impl BallBearingComponent {
         &self,
         b: &mut ModelBuilder,
         node_name: &str,
-        dy: &DynamicsSpec,
+        prepared: Arc<PreparedDynamics>,
     ) -> Result<(), BuildError> {
-        let g = self.geometry().map_err(build_error)?;
+        let g = prepared.geometry();
+        let dy = &prepared.spec;
         if g.cage.is_none() {
             return Err(BuildError::at(
                 "cage",
@@ -97,25 +87,24 @@ impl BallBearingComponent {
         });
         let op = match hint {
             Some(q) => Operating { speed: op_speed, dofs: q.map(RingDof::Displacement) },
-            None => self.operating(op_speed).map_err(build_error)?,
+            None => self.operating(op_speed).map_err(super::build_error)?,
         };
-        // `dy` is resolved: a force preload is its shift already (no second static solve)
-        let jh =
-            self.jones_harris_shifted(dy.preload_shift.map_or(0.0, |l| l.value())).map_err(build_error)?;
-        let sol = jh.solve(&op).map_err(|e| {
+        // the prepared model: the preload is its shift already (no second static solve)
+        let sol = prepared.bearing.jones_harris.solve(&op).map_err(|e| {
             BuildError::at(
                 "quasistatic",
                 format!("the initial state (Jones–Harris at the `quasistatic` operating point) failed: {e}"),
             )
         })?;
-        let ring_name = self.add_inner_ring(b, node_name, dy)?;
+        let (_, inner_ring) = self.add_inner_ring(b, node_name, dy)?;
         if dy.initial.place_ring && hint.is_none() {
             b.set_node_displacement(flex, node, &sol.ring_displacement);
         }
         let outer_ring = dy.outer_ring.clone().unwrap_or_else(|| "ground".into());
-        let centre = match b.structure().find(&outer_ring) {
-            Some(BodyRef::Ground) => b.structure().flex[flex].nodes[node].position,
-            Some(BodyRef::Rigid(i)) => b.structure().rigid[i].position,
+        let node_position = b.structure().flex[flex].nodes[node].position;
+        let (outer_ref, centre) = match b.structure().find(&outer_ring) {
+            Some(BodyRef::Ground) => (BodyRef::Ground, node_position),
+            Some(BodyRef::Rigid(i)) => (BodyRef::Rigid(i), b.structure().rigid[i].position),
             _ => {
                 return Err(BuildError::at(
                     "dynamics.outer_ring",
@@ -128,7 +117,7 @@ impl BallBearingComponent {
         let s = self.thrust_direction.sense();
         let lo = (g.outer_conformity - 0.5) * g.ball_diameter - g.race_clearance.1;
         let (sa, ca) = g.free_contact_angle.sin_cos();
-        let mut ball_names = Vec::with_capacity(g.ball_count);
+        let mut balls = Vec::with_capacity(g.ball_count);
         let mut mean_axial = 0.0;
         for (j, ball) in sol.balls.iter().enumerate() {
             let axial = -s * lo * sa + s * ball.x1;
@@ -143,10 +132,12 @@ impl BallBearingComponent {
             body.velocity = Vec3::new(0.0, -sp, cp) * (ball.orbital_speed * radial);
             body.angular_velocity = Vec3::new(ball.orbital_speed, 0.0, 0.0) + Vec3::from(ball.spin_vector);
             body.spinning = true;
-            b.add_rigid(body)?;
-            ball_names.push(name);
+            let BodyRef::Rigid(i) = b.add_rigid(body)? else {
+                unreachable!("add_rigid returns a rigid body")
+            };
+            balls.push(i);
         }
-        let (mc, ipc, idc) = crate::dynamics::cage_inertia(&g).expect("cage checked above");
+        let (mc, ipc, idc) = crate::dynamics::cage_inertia(g).expect("cage checked above");
         let cage_name = format!("{}_cage", self.name);
         let mut cage = RigidBody::new(&cage_name, mc, Mat3::from_diagonal(&Vec3::new(ipc, idc, idc)))
             .map_err(|e| BuildError::at("cage", e))?;
@@ -156,24 +147,27 @@ impl BallBearingComponent {
         cage.orientation = Quat::from_axis_angle(&Vec3::x_axis(), phase);
         cage.angular_velocity = Vec3::new(sol.cage_speed, 0.0, 0.0);
         cage.spinning = true;
-        b.add_rigid(cage)?;
-        let bodies = BearingBodies { balls: ball_names, cage: cage_name, inner_ring: ring_name, outer_ring };
-        let data = self.bearing_data(dy);
+        let BodyRef::Rigid(cage) = b.add_rigid(cage)? else { unreachable!("add_rigid returns a rigid body") };
+        // both ring frames are centred on the node's undeformed position (a rigid outer ring
+        // reads its own kinematics)
+        let bodies = BoundBodies {
+            balls,
+            cage,
+            inner: RingFrame { body: inner_ring, centre: node_position },
+            outer: RingFrame { body: outer_ref, centre: node_position },
+        };
+        // the four elements share the one prepared bearing (`Arc`) and are bound already
         let n = &self.name;
-        b.add_element(Box::new(BallRaceContact::new(
-            format!("{n}.inner_race"),
-            Race::Inner,
-            bodies.clone(),
-            data.clone(),
-        )));
-        b.add_element(Box::new(BallRaceContact::new(
-            format!("{n}.outer_race"),
-            Race::Outer,
-            bodies.clone(),
-            data.clone(),
-        )));
-        b.add_element(Box::new(BallPocketContact::new(format!("{n}.pockets"), bodies.clone(), data.clone())));
-        b.add_element(Box::new(CageLandContact::new(format!("{n}.land"), bodies, data)));
+        let p = &prepared;
+        let inner = BallRaceContact::new(format!("{n}.inner_race"), Race::Inner, p.clone(), bodies.clone())?;
+        let outer = BallRaceContact::new(format!("{n}.outer_race"), Race::Outer, p.clone(), bodies.clone())?;
+        let pockets =
+            BallPocketContact::new(format!("{n}.pockets"), p.clone(), bodies.clone(), BroadPhase::default())?;
+        let land = CageLandContact::new(format!("{n}.land"), p.clone(), bodies)?;
+        b.add_element(Box::new(inner));
+        b.add_element(Box::new(outer));
+        b.add_element(Box::new(pockets));
+        b.add_element(Box::new(land));
         Ok(())
     }
 }

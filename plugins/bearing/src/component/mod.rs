@@ -28,16 +28,17 @@ pub use crate::thrust::ThrustDirection;
 pub use operating::{QuasiStaticSpec, RingDisplacement, RingLoad};
 pub use scene::{SceneBearing, bearings_in};
 
-use crate::dynamics::DynamicsSpec;
 use crate::dynamics::equivalent::BallBearingQuasiStatic;
+use crate::dynamics::{DynamicsSpec, PreparedDynamics};
 use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, LubricantSpec};
+use crate::prepared::{Preload, PreparedBearing};
 use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating, RingDof};
 use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibrium};
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::model::{BuildError, BuildPurpose, Component, ModelBuilder};
-use raceway_core::units::Length;
 use raceway_tribology::hertz::HertzMethod;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// An angular-contact ball bearing in a scene.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -98,25 +99,16 @@ impl BallBearingComponent {
         )
     }
 
-    /// The Jones–Harris model of this bearing with the scene's options (and, for a dynamic
-    /// bearing, its `dynamics.preload_shift`).
-    pub fn jones_harris(&self) -> Result<JonesHarris, GeometryError> {
-        self.jones_harris_shifted(self.preload_shift()?)
-    }
-
-    /// [`Self::jones_harris`] with the preload shift (m) already known.
-    fn jones_harris_shifted(&self, shift: f64) -> Result<JonesHarris, GeometryError> {
+    /// The Jones–Harris options of the `quasistatic` table.
+    fn options(&self) -> JonesHarrisOptions {
         let q = &self.quasistatic;
-        let options =
-            JonesHarrisOptions { control: q.control, centrifugal: q.centrifugal, gyroscopic: q.gyroscopic };
-        Ok(JonesHarris::new(self.geometry()?, self.thrust_direction.sense(), options)
-            .with_preload_shift(shift))
+        JonesHarrisOptions { control: q.control, centrifugal: q.centrifugal, gyroscopic: q.gyroscopic }
     }
 
-    /// The fixed-position preload shift of a dynamic bearing (m): `dynamics.preload_shift`, or
-    /// the static Jones–Harris axial displacement under `dynamics.preload` (0 without either).
-    pub fn preload_shift(&self) -> Result<f64, GeometryError> {
-        let Some(dy) = &self.dynamics else { return Ok(0.0) };
+    /// The preload as the scene gives it (a dynamic bearing's `dynamics.preload` or
+    /// `dynamics.preload_shift`; none otherwise).
+    fn preload(&self) -> Result<Preload, GeometryError> {
+        let Some(dy) = &self.dynamics else { return Ok(Preload::None) };
         match (dy.preload_shift, dy.preload) {
             (Some(_), Some(_)) => Err(GeometryError {
                 key: "dynamics.preload".into(),
@@ -124,36 +116,42 @@ impl BallBearingComponent {
                     "give the preload either as a force (`preload`) or as a shift (`preload_shift`), not both"
                         .into(),
             }),
-            (Some(s), None) => Ok(s.value()),
-            (None, None) => Ok(0.0),
-            (None, Some(f)) => {
-                let f = f.value();
-                if !f.is_finite() || f <= 0.0 {
-                    return Err(GeometryError {
-                        key: "dynamics.preload".into(),
-                        message: format!("must be a positive axial force, got {f} N"),
-                    });
-                }
-                let jh = JonesHarris::new(
-                    self.geometry()?,
-                    self.thrust_direction.sense(),
-                    JonesHarrisOptions::default(),
-                );
-                let sense = self.thrust_direction.sense();
-                let mut dofs = [RingDof::Displacement(0.0); 5];
-                dofs[0] = RingDof::Force(sense * f);
-                let sol = jh.solve(&Operating { speed: 0.0, dofs }).map_err(|e| GeometryError {
-                    key: "dynamics.preload".into(),
-                    message: format!("no static Jones–Harris solution at {f} N axial: {e}"),
-                })?;
-                Ok(sense * sol.ring_displacement[0])
-            }
+            (Some(s), None) => Ok(Preload::Shift(s.value())),
+            (None, None) => Ok(Preload::None),
+            (None, Some(f)) => Ok(Preload::Force(f.value())),
         }
+    }
+
+    /// The bearing prepared once: checked geometry, thrust direction, the preload resolved to
+    /// its shift (one static Jones–Harris solution for a force preload), and the Jones–Harris
+    /// model with the scene's options and that shift.
+    pub fn prepare(&self) -> Result<PreparedBearing, GeometryError> {
+        self.prepare_with(self.geometry()?)
+    }
+
+    /// [`Self::prepare`] with the geometry already checked.
+    fn prepare_with(&self, geometry: BearingGeometry) -> Result<PreparedBearing, GeometryError> {
+        let preload = self.preload()?;
+        PreparedBearing::new(geometry, self.thrust_direction, self.options(), preload)
+    }
+
+    /// The Jones–Harris model of this bearing with the scene's options (and, for a dynamic
+    /// bearing, its preload shift).
+    pub fn jones_harris(&self) -> Result<JonesHarris, GeometryError> {
+        Ok(self.prepare()?.jones_harris)
+    }
+
+    /// The fixed-position preload shift of a dynamic bearing (m): `dynamics.preload_shift`, or
+    /// the static Jones–Harris axial displacement under `dynamics.preload` (0 without either).
+    pub fn preload_shift(&self) -> Result<f64, GeometryError> {
+        Ok(self.prepare()?.preload_shift)
     }
 
     /// The traction-consistent steady state of this dynamic bearing at shaft speed `speed`
     /// (rad/s) under the `quasistatic` operating point, which must be a pure axial load
-    /// ([`crate::traction_equilibrium`]); started from the Jones–Harris solution there.
+    /// ([`crate::traction_equilibrium`]); started from the Jones–Harris solution there. The
+    /// bearing is prepared once: the start and the solution see the same preload shift and
+    /// the traction law with the bearing's lubricant, as the dynamic elements do.
     pub fn traction_equilibrium(&self, speed: f64) -> Result<TractionEquilibrium, GeometryError> {
         let err = |key: &str, message: String| GeometryError { key: key.into(), message };
         let dy = self.dynamics.as_ref().ok_or_else(|| {
@@ -171,27 +169,14 @@ impl BallBearingComponent {
                 ));
             }
         };
-        // a force preload is resolved to its shift once, for the start and the solution alike
-        let shift = self.preload_shift()?;
-        let mut dy = dy.clone();
-        dy.preload_shift = Some(Length::si(shift));
-        dy.preload = None;
-        let start = self
-            .jones_harris_shifted(shift)?
+        let prepared = PreparedDynamics::new(self.prepare()?, dy);
+        let start = prepared
+            .bearing
+            .jones_harris
             .solve(&op)
             .map_err(|e| err("quasistatic", format!("the Jones–Harris start failed: {e}")))?;
-        axial_traction_equilibrium(&self.bearing_data(&dy), speed, axial, &start)
+        axial_traction_equilibrium(&prepared, speed, axial, &start)
             .map_err(|e| err("dynamics", e.to_string()))
-    }
-
-    /// The dynamics spec with a force preload turned into its shift (what the elements use).
-    fn resolved_dynamics(&self, dy: &DynamicsSpec) -> Result<DynamicsSpec, BuildError> {
-        let mut dy = dy.clone();
-        if dy.preload.is_some() {
-            dy.preload_shift = Some(Length::si(self.preload_shift().map_err(build_error)?));
-            dy.preload = None;
-        }
-        Ok(dy)
     }
 
     /// The operating point at inner-ring speed `speed` (rad/s); errors name the key of a DOF
@@ -232,52 +217,27 @@ impl BallBearingComponent {
         }
         Ok(Operating { speed, dofs })
     }
-
-    fn element(&self) -> Option<BallBearingSpring> {
-        self.node.as_ref().map(|node| BallBearingSpring {
-            name: Some(self.name.clone()),
-            body: node.clone(),
-            thrust_direction: self.thrust_direction,
-            geometry: self.geometry.clone(),
-            ball_material: self.ball_material.clone(),
-            race_material: self.race_material.clone(),
-            hertz: self.hertz,
-            spring: self.spring,
-            from_component: true,
-            bound: None,
-            last: [0.0; 5],
-        })
-    }
 }
 
 #[typetag::serde(name = "angular_contact_ball_bearing")]
 impl Component for BallBearingComponent {
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
-        self.geometry().map_err(build_error)?;
+        let geometry = self.geometry().map_err(build_error)?;
         self.operating(0.0).map_err(build_error)?;
-        if let (Some(dy), Some(node)) = (&self.dynamics, &self.node) {
-            let dy = &self.resolved_dynamics(dy)?;
-            if b.purpose() == BuildPurpose::Analysis {
-                let q = &self.quasistatic;
-                let options = JonesHarrisOptions {
-                    control: q.control,
-                    centrifugal: q.centrifugal,
-                    gyroscopic: q.gyroscopic,
-                };
-                self.add_inner_ring(b, node, dy)?;
-                b.add_element(Box::new(BallBearingQuasiStatic::new(
-                    self.name.clone(),
-                    node.clone(),
-                    self.bearing_data(dy),
-                    options,
-                )));
-                return Ok(());
-            }
-            return self.build_dynamic(b, node, dy);
-        }
-        if let Some(e) = self.element() {
+        let Some(node) = &self.node else { return Ok(()) };
+        let Some(dy) = &self.dynamics else {
+            let bearing = Arc::new(self.prepare_with(geometry).map_err(build_error)?);
+            let spring = BallBearingSpring::new(self.name.clone(), node, self.spring, bearing, b)?;
+            b.add_element(Box::new(spring));
+            return Ok(());
+        };
+        let prepared = Arc::new(PreparedDynamics::new(self.prepare_with(geometry).map_err(build_error)?, dy));
+        if b.purpose() == BuildPurpose::Analysis {
+            let (host, _) = self.add_inner_ring(b, node, dy)?;
+            let e = BallBearingQuasiStatic::new(self.name.clone(), host, b.structure(), prepared)?;
             b.add_element(Box::new(e));
+            return Ok(());
         }
-        Ok(())
+        self.build_dynamic(b, node, prepared)
     }
 }

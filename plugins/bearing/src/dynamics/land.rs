@@ -9,13 +9,14 @@
 //! friction μ_cr·F_n against the sliding of cage and ring surfaces (Eq. 28), sum on the cage and,
 //! reversed, on the ring (Eq. 29).
 
-use super::{BearingBodies, BearingData, BoundBodies, Guide, bind_cage_element, regularised};
+use super::{BoundBodies, Guide, PreparedDynamics, checked_cage, regularised};
+use crate::component_made::component_made_serde;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
-use raceway_core::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use raceway_core::model::{BodyRef, BuildError, Context, Loads};
 use raceway_tribology::hertz::{effective_modulus, line_contact_stiffness};
 use raceway_tribology::hydro::LandInput;
-use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 #[derive(Clone, Debug)]
 struct Bound {
@@ -31,50 +32,32 @@ struct Bound {
     viscosity: f64,
 }
 
-/// The cage–land element of a bearing (scene tag `cage_land_contact`).
-#[derive(Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The cage–land element of a bearing (scene tag `cage_land_contact`), made by the component
+/// bound to its bodies and sharing its prepared bearing.
+#[derive(Debug)]
 pub struct CageLandContact {
     /// Element name.
     pub name: String,
-    /// The bodies.
-    pub bodies: BearingBodies,
-    /// The bearing.
-    pub bearing: BearingData,
-    #[serde(skip)]
-    bound: Option<Bound>,
-    #[serde(skip)]
+    /// The bearing, shared with its other elements.
+    pub bearing: Arc<PreparedDynamics>,
+    bound: Bound,
     last: [f64; 8],
 }
 
+component_made_serde!(CageLandContact, "cage_land_contact", "with a `dynamics` table");
+
 impl CageLandContact {
-    /// A new element (the component's constructor).
-    pub fn new(name: String, bodies: BearingBodies, bearing: BearingData) -> Self {
-        CageLandContact { name, bodies, bearing, bound: None, last: [0.0; 8] }
-    }
-}
-
-/// Share of ∫(L²/4 − z²)dz over [z0, z1] of the whole width (ξ = 2z/L ∈ [−1, 1]).
-fn film_share(xi0: f64, xi1: f64) -> f64 {
-    let cum = |x: f64| 0.75 * (x - x * x * x / 3.0);
-    cum(xi1) - cum(xi0)
-}
-
-#[typetag::serde(name = "cage_land_contact")]
-impl ForceElement for CageLandContact {
-    fn name(&self) -> Option<&str> {
-        Some(&self.name)
-    }
-
-    fn bind(&mut self, r: &mut Resolver) -> Result<(), BuildError> {
-        let ls = &self.bearing.dynamics.land;
-        let (g, cage, bodies) = bind_cage_element(
-            &self.bearing,
-            &self.bodies,
-            r,
-            "land",
-            [("friction", ls.friction), ("damping_ratio", ls.damping_ratio)],
-        )?;
+    /// The land element of `bearing` on `bodies` (the component's constructor): checks the
+    /// `dynamics.land` table, cuts the guide surface into strips.
+    pub(crate) fn new(
+        name: String,
+        bearing: Arc<PreparedDynamics>,
+        bodies: BoundBodies,
+    ) -> Result<Self, BuildError> {
+        let g = bearing.geometry();
+        let ls = &bearing.spec.land;
+        let cage =
+            checked_cage(&bearing, "land", [("friction", ls.friction), ("damping_ratio", ls.damping_ratio)])?;
         if !(1..=100).contains(&ls.strips) {
             return Err(BuildError::at("dynamics.land.strips", "use 1 to 100 strips"));
         }
@@ -95,8 +78,8 @@ impl ForceElement for CageLandContact {
             rm.youngs_modulus.value(),
             rm.poisson_ratio,
         );
-        let cage_mass = super::cage_inertia(&g).map_or(1.0, |(m, _, _)| m);
-        self.bound = Some(Bound {
+        let cage_mass = super::cage_inertia(g).map_or(1.0, |(m, _, _)| m);
+        let bound = Bound {
             bodies,
             outer,
             radius,
@@ -106,13 +89,26 @@ impl ForceElement for CageLandContact {
             stiffness: line_contact_stiffness(e, cage.width / n as f64),
             cage_mass,
             viscosity: g.lubricant.viscosity.value(),
-        });
-        Ok(())
+        };
+        Ok(CageLandContact { name, bearing, bound, last: [0.0; 8] })
+    }
+}
+
+/// Share of ∫(L²/4 − z²)dz over [z0, z1] of the whole width (ξ = 2z/L ∈ [−1, 1]).
+fn film_share(xi0: f64, xi1: f64) -> f64 {
+    let cum = |x: f64| 0.75 * (x - x * x * x / 3.0);
+    cum(xi1) - cum(xi0)
+}
+
+#[typetag::serde(name = "cage_land_contact")]
+impl ForceElement for CageLandContact {
+    fn name(&self) -> Option<&str> {
+        Some(&self.name)
     }
 
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
-        let Some(b) = &self.bound else { return };
-        let ls = &self.bearing.dynamics.land;
+        let b = &self.bound;
+        let ls = &self.bearing.spec.land;
         let cage = *ctx.rigid(b.bodies.cage);
         let ring_frame = if b.outer { b.bodies.outer } else { b.bodies.inner };
         let ring = ring_frame.kinematics(ctx);
@@ -188,7 +184,7 @@ impl ForceElement for CageLandContact {
 
     /// Line-contact potential K·(9/19)·δ^(19/9) of the strips in contact.
     fn potential_energy(&self, ctx: &Context) -> f64 {
-        let Some(b) = &self.bound else { return 0.0 };
+        let b = &self.bound;
         let cage = ctx.rigid(b.bodies.cage);
         let ring = if b.outer { b.bodies.outer } else { b.bodies.inner }.kinematics(ctx);
         let axis = ring.orientation * Vec3::x();

@@ -41,16 +41,15 @@ pub mod land;
 pub mod pocket;
 pub mod race;
 
-use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, LubricantSpec, TABLE_NODES};
-use crate::thrust::ThrustDirection;
-use raceway_core::fem::material::MaterialSpec;
+use crate::geometry::{BearingGeometry, TABLE_NODES};
+use crate::prepared::PreparedBearing;
 use raceway_core::math::Vec3;
-use raceway_core::model::{BodyRef, BuildError, Context, Kinematics, Resolver};
+use raceway_core::model::{BodyRef, BuildError, Context, Kinematics};
 use raceway_core::units::{Force, Inertia, Length, Mass, Velocity};
 use raceway_tribology::ehl::{FilmThickness, HamrockDowson};
-use raceway_tribology::hertz::{HertzMethod, PointContact};
+use raceway_tribology::hertz::PointContact;
 use raceway_tribology::hydro::{BreweHamrock, LandHydrodynamics, PocketHydrodynamics, ShortBearingPiFilm};
-use raceway_tribology::traction::{Adore, AdoreParams, TractionLaw};
+use raceway_tribology::traction::{Adore, AdoreParams, Lubricant, TractionLaw};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -246,87 +245,56 @@ pub struct DynamicsSpec {
     pub preload: Option<Force>,
 }
 
-/// Everything a dynamic element needs to know of its bearing (a copy of the component's data;
-/// the elements rebuild the derived geometry when they bind).
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct BearingData {
-    /// Thrust direction carried.
-    #[serde(default)]
-    pub thrust_direction: ThrustDirection,
-    /// Rolling geometry.
-    pub geometry: GeometrySpec,
-    /// Cage (needed by the pocket and land elements).
-    #[serde(default)]
-    pub cage: Option<CageSpec>,
-    /// Ball material.
-    #[serde(default)]
-    pub ball_material: Option<MaterialSpec>,
-    /// Ring material.
-    #[serde(default)]
-    pub race_material: Option<MaterialSpec>,
-    /// Lubricant.
-    #[serde(default)]
-    pub lubricant: Option<LubricantSpec>,
-    /// Hertz solution.
-    #[serde(default)]
-    pub hertz: HertzMethod,
-    /// Dynamic options.
-    pub dynamics: DynamicsSpec,
+/// A dynamic bearing prepared once by its component and shared (`Arc`) by its elements and its
+/// traction equilibrium: the prepared bearing (geometry, resolved preload, Jones–Harris) and the
+/// `dynamics` table with the preload written as its shift and the traction law given the
+/// bearing's lubricant ([`TractionLaw::for_lubricant`]).
+#[derive(Debug)]
+pub struct PreparedDynamics {
+    /// Geometry, thrust direction, preload shift, Jones–Harris.
+    pub bearing: PreparedBearing,
+    /// The `dynamics` table, resolved: `preload` is None, `preload_shift` the bearing's shift,
+    /// `traction` reads the bearing's lubricant where its own table leaves it out.
+    pub spec: DynamicsSpec,
 }
 
-/// Names of the bodies a dynamic element works on.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct BearingBodies {
-    /// Ball bodies, in pocket order (ball j sits in pocket j at azimuth 2πj/Z of the cage).
-    pub balls: Vec<String>,
-    /// Cage body.
-    pub cage: String,
-    /// Inner ring: an attached body on the rotor node.
-    pub inner_ring: String,
-    /// Outer ring: `ground` or a rigid body.
-    pub outer_ring: String,
-}
+impl PreparedDynamics {
+    /// Resolve `spec` for `bearing`.
+    pub fn new(bearing: PreparedBearing, spec: &DynamicsSpec) -> Self {
+        let mut spec = spec.clone();
+        spec.preload = None;
+        spec.preload_shift = Some(Length::si(bearing.preload_shift));
+        let l = &bearing.geometry().lubricant;
+        let lubricant =
+            Lubricant { viscosity: l.viscosity.value(), pressure_viscosity: l.pressure_viscosity.value() };
+        if let Some(law) = spec.traction.for_lubricant(&lubricant) {
+            spec.traction = law;
+        }
+        PreparedDynamics { bearing, spec }
+    }
 
-pub(crate) fn build_error(e: GeometryError) -> BuildError {
-    BuildError::at(&e.key, e.message)
-}
-
-impl BearingData {
     /// The checked geometry.
-    pub fn geometry(&self) -> Result<BearingGeometry, GeometryError> {
-        BearingGeometry::new(
-            &self.geometry,
-            self.cage.as_ref(),
-            self.ball_material.as_ref(),
-            self.race_material.as_ref(),
-            self.lubricant,
-            self.hertz,
-        )
+    pub fn geometry(&self) -> &BearingGeometry {
+        self.bearing.geometry()
     }
 }
 
-/// What the cage elements (pockets, land) bind first: the geometry with its cage, the bodies,
-/// and a check of their friction and damping coefficients (keys under `dynamics.<table>`).
-pub(crate) fn bind_cage_element(
-    data: &BearingData,
-    bodies: &BearingBodies,
-    r: &Resolver,
+/// The cage of a dynamic bearing for its cage elements (pockets, land), with a check of their
+/// friction and damping coefficients (keys under `dynamics.<table>`).
+pub(crate) fn checked_cage(
+    bearing: &PreparedDynamics,
     table: &str,
     coefficients: [(&str, f64); 2],
-) -> Result<(BearingGeometry, crate::geometry::Cage, BoundBodies), BuildError> {
-    let g = data.geometry().map_err(build_error)?;
-    let Some(cage) = g.cage else {
+) -> Result<crate::geometry::Cage, BuildError> {
+    let Some(cage) = bearing.geometry().cage else {
         return Err(BuildError::at("cage", "a dynamic bearing needs its `cage` table"));
     };
-    let bound = bodies.resolve(r, g.ball_count)?;
     for (key, v) in coefficients {
         if !(v >= 0.0 && v.is_finite()) {
             return Err(BuildError::at(&format!("dynamics.{table}.{key}"), "must not be negative"));
         }
     }
-    Ok((g, cage, bound))
+    Ok(cage)
 }
 
 /// A ring's frame: the body it is, and for the ground the bearing centre.
@@ -348,58 +316,15 @@ impl RingFrame {
     }
 }
 
-/// Resolved bodies of a bearing.
+/// The bodies of a bearing, as the component made them: ball and cage rigid-body indices (ball
+/// j sits in pocket j at azimuth 2πj/Z of the cage), the inner ring (an attached body on the
+/// rotor node) and the outer ring (`ground` centred on the node, or a rigid body).
 #[derive(Clone, Debug)]
 pub(crate) struct BoundBodies {
     pub balls: Vec<usize>,
     pub cage: usize,
     pub inner: RingFrame,
     pub outer: RingFrame,
-}
-
-impl BearingBodies {
-    pub(crate) fn resolve(&self, r: &Resolver, z: usize) -> Result<BoundBodies, BuildError> {
-        if self.balls.len() != z {
-            return Err(BuildError::at(
-                "bodies.balls",
-                format!("the bearing has {z} balls but {} ball bodies are named", self.balls.len()),
-            ));
-        }
-        let rigid = |key: &str, name: &str| -> Result<usize, BuildError> {
-            match r.body(key, name)? {
-                BodyRef::Rigid(i) => Ok(i),
-                _ => Err(BuildError::at(key, format!("`{name}` must be a free rigid body"))),
-            }
-        };
-        let mut balls = Vec::with_capacity(z);
-        for (j, n) in self.balls.iter().enumerate() {
-            balls.push(rigid(&format!("bodies.balls[{j}]"), n)?);
-        }
-        let cage = rigid("bodies.cage", &self.cage)?;
-        let inner_ref = r.body("bodies.inner_ring", &self.inner_ring)?;
-        let BodyRef::Attached(ai) = inner_ref else {
-            return Err(BuildError::at(
-                "bodies.inner_ring",
-                format!("`{}` must be an attached body (the inner ring on its rotor node)", self.inner_ring),
-            ));
-        };
-        let s = r.structure();
-        let a = &s.attached[ai];
-        let centre = s.flex[a.flex].nodes[a.node].position;
-        let outer_ref = r.body("bodies.outer_ring", &self.outer_ring)?;
-        if !matches!(outer_ref, BodyRef::Ground | BodyRef::Rigid(_)) {
-            return Err(BuildError::at(
-                "bodies.outer_ring",
-                "the outer ring must be `ground` or a free rigid body (a housing)",
-            ));
-        }
-        Ok(BoundBodies {
-            balls,
-            cage,
-            inner: RingFrame { body: inner_ref, centre },
-            outer: RingFrame { body: outer_ref, centre },
-        })
-    }
 }
 
 /// Hertz data of one race tabulated in cos α: K, and the semi-axes per √δ (with Q = K δ^1.5,
@@ -518,6 +443,54 @@ pub(crate) fn regularised(v: &Vec3, v_reg: f64) -> Vec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::LubricantSpec;
+    use crate::geometry::tests::table2;
+    use crate::prepared::Preload;
+    use crate::quasistatic::JonesHarrisOptions;
+    use crate::thrust::ThrustDirection;
+    use raceway_core::units::{Density, PressureViscosity, Viscosity};
+    use raceway_tribology::traction::{Eyring, TractionInput};
+
+    /// The traction law of `dynamics` prepared for the Table-2 bearing with `lubricant`.
+    fn prepared_law(dynamics: &str, lubricant: LubricantSpec) -> Arc<dyn TractionLaw> {
+        let mut g = table2(12, 65.004);
+        g.lubricant = lubricant;
+        let bearing =
+            PreparedBearing::new(g, ThrustDirection::PlusX, JonesHarrisOptions::default(), Preload::None)
+                .unwrap();
+        let spec: DynamicsSpec = toml::from_str(dynamics).unwrap();
+        PreparedDynamics::new(bearing, &spec).spec.traction
+    }
+
+    #[test]
+    fn traction_laws_read_the_bearings_lubricant_unless_the_scene_gives_theirs() {
+        let oil = LubricantSpec {
+            viscosity: Viscosity::si(0.05),
+            pressure_viscosity: PressureViscosity::si(2.0e-8),
+            density: Density::si(900.0),
+        };
+        // a point of Newtonian Eyring shear: μ ∝ η0 e^(α p), so both properties show
+        let input = TractionInput {
+            slip_velocity: [1e-3, 0.0],
+            entrainment_speed: 1.0,
+            pressure: 1e5,
+            film_thickness: 1e-6,
+        };
+        let eyring = |eta: f64, alpha: f64| Eyring {
+            viscosity: Some(Viscosity::si(eta)),
+            pressure_viscosity: Some(PressureViscosity::si(alpha)),
+            ..Eyring::default()
+        };
+        let law = prepared_law(r#"traction = { type = "eyring" }"#, oil);
+        assert_eq!(law.coefficient(&input), eyring(0.05, 2.0e-8).coefficient(&input));
+        assert_ne!(law.coefficient(&input), eyring(0.033, 1.28e-8).coefficient(&input));
+        // the scene's own value wins; what it leaves out still comes from the bearing
+        let law = prepared_law(r#"traction = { type = "eyring", viscosity = "0.02 Pa s" }"#, oil);
+        assert_eq!(law.coefficient(&input), eyring(0.02, 2.0e-8).coefficient(&input));
+        // a law that reads no lubricant is used as it is
+        let law = prepared_law(r#"traction = { type = "coulomb", mu = 0.1 }"#, oil);
+        assert!((law.coefficient(&input)[0] + 0.1).abs() < 1e-15);
+    }
 
     #[test]
     fn strip_weights_sum_to_one_and_are_symmetric() {

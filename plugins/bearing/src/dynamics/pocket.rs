@@ -11,15 +11,16 @@
 //! wall (Eqs. 17–18). The forces act at the ball's surface point towards the wall, on the ball and
 //! reversed on the cage (Eq. 19).
 
-use super::{BearingBodies, BearingData, BoundBodies, bind_cage_element, regularised};
+use super::{BoundBodies, PreparedDynamics, checked_cage, regularised};
 use crate::broad_phase::{BroadPhase, PocketCandidates};
+use crate::component_made::component_made_serde;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
-use raceway_core::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use raceway_core::model::{BodyRef, BuildError, Context, Loads};
 use raceway_tribology::hertz::{HertzMethod, PointContact, effective_modulus};
 use raceway_tribology::hydro::{PocketInput, cylindrical_pocket_radii};
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 #[derive(Clone, Debug)]
 struct Bound {
@@ -38,61 +39,39 @@ struct Bound {
     broad: PocketCandidates,
 }
 
-/// The ball–pocket element of a bearing (scene tag `ball_pocket_contact`).
-#[derive(Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The ball–pocket element of a bearing (scene tag `ball_pocket_contact`), made by the
+/// component bound to its bodies and sharing its prepared bearing.
+#[derive(Debug)]
 pub struct BallPocketContact {
     /// Element name.
     pub name: String,
-    /// The bodies.
-    pub bodies: BearingBodies,
-    /// The bearing.
-    pub bearing: BearingData,
-    /// Broad phase deciding which pockets need the narrow phase: "brute_force" (default) or
-    /// "bvh" (parry3d); both give the same forces.
-    #[serde(default)]
+    /// The bearing, shared with its other elements.
+    pub bearing: Arc<PreparedDynamics>,
+    /// Broad phase deciding which pockets need the narrow phase: brute force (the component's
+    /// choice) or a parry3d BVH; both give the same forces.
     pub broad_phase: BroadPhase,
-    #[serde(skip)]
-    bound: Option<Bound>,
-    #[serde(skip)]
+    bound: Bound,
     normal: Vec<f64>,
-    #[serde(skip)]
     orbital: Vec<f64>,
-    #[serde(skip)]
     cage_load: [f64; 4],
-    #[serde(skip)]
     candidates: Vec<usize>,
 }
 
+component_made_serde!(BallPocketContact, "ball_pocket_contact", "with a `dynamics` table");
+
 impl BallPocketContact {
-    /// A new element (the component's constructor).
-    pub fn new(name: String, bodies: BearingBodies, bearing: BearingData) -> Self {
-        BallPocketContact {
-            name,
-            bodies,
-            bearing,
-            broad_phase: BroadPhase::default(),
-            bound: None,
-            normal: Vec::new(),
-            orbital: Vec::new(),
-            cage_load: [0.0; 4],
-            candidates: Vec::new(),
-        }
-    }
-}
-
-#[typetag::serde(name = "ball_pocket_contact")]
-impl ForceElement for BallPocketContact {
-    fn name(&self) -> Option<&str> {
-        Some(&self.name)
-    }
-
-    fn bind(&mut self, r: &mut Resolver) -> Result<(), BuildError> {
-        let ps = &self.bearing.dynamics.pocket;
-        let (g, cage, bodies) = bind_cage_element(
-            &self.bearing,
-            &self.bodies,
-            r,
+    /// The pocket element of `bearing` on `bodies` (the component's constructor): checks the
+    /// `dynamics.pocket` coefficients and the roughness, precomputes the pockets' Hertz contact.
+    pub(crate) fn new(
+        name: String,
+        bearing: Arc<PreparedDynamics>,
+        bodies: BoundBodies,
+        broad_phase: BroadPhase,
+    ) -> Result<Self, BuildError> {
+        let g = bearing.geometry();
+        let ps = &bearing.spec.pocket;
+        let cage = checked_cage(
+            &bearing,
             "pocket",
             [("friction", ps.friction), ("damping_ratio", ps.damping_ratio)],
         )?;
@@ -123,16 +102,13 @@ impl ForceElement for BallPocketContact {
         let stiffness = PointContact::new(rx, ry, e, HertzMethod::Exact)
             .map_err(|e| BuildError::at("cage", format!("ball–pocket Hertz contact: {e}")))?
             .stiffness;
-        let mc = super::cage_inertia(&g).map_or(f64::INFINITY, |(m, _, _)| m);
+        let mc = super::cage_inertia(g).map_or(f64::INFINITY, |(m, _, _)| m);
         let half_clearance = 0.5 * cage.pocket_clearance;
-        let mut broad = PocketCandidates::new(self.broad_phase, &centres, g.ball_diameter, half_clearance);
+        let mut broad = PocketCandidates::new(broad_phase, &centres, g.ball_diameter, half_clearance);
         if ps.hydrodynamics.typetag_name() == "none" {
             broad.set_reach(sigma);
         }
-        self.normal = vec![0.0; z];
-        self.orbital = vec![0.0; z];
-        self.candidates = Vec::with_capacity(z);
-        self.bound = Some(Bound {
+        let bound = Bound {
             bodies,
             centres,
             tangents,
@@ -145,13 +121,29 @@ impl ForceElement for BallPocketContact {
             ry,
             viscosity: g.lubricant.viscosity.value(),
             broad,
-        });
-        Ok(())
+        };
+        Ok(BallPocketContact {
+            name,
+            bearing,
+            broad_phase,
+            bound,
+            normal: vec![0.0; z],
+            orbital: vec![0.0; z],
+            cage_load: [0.0; 4],
+            candidates: Vec::with_capacity(z),
+        })
+    }
+}
+
+#[typetag::serde(name = "ball_pocket_contact")]
+impl ForceElement for BallPocketContact {
+    fn name(&self) -> Option<&str> {
+        Some(&self.name)
     }
 
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
-        let Some(b) = &mut self.bound else { return };
-        let ps = &self.bearing.dynamics.pocket;
+        let b = &mut self.bound;
+        let ps = &self.bearing.spec.pocket;
         let cage = *ctx.rigid(b.bodies.cage);
         let rq = cage.orientation.to_rotation_matrix();
         let axis = rq * Vec3::x();
@@ -224,7 +216,7 @@ impl ForceElement for BallPocketContact {
 
     /// Hertz potential 0.4 K_bd (σ − h)^2.5 of the pockets in contact (the films store nothing).
     fn potential_energy(&self, ctx: &Context) -> f64 {
-        let Some(b) = &self.bound else { return 0.0 };
+        let b = &self.bound;
         let cage = ctx.rigid(b.bodies.cage);
         let mut e = 0.0;
         for (j, &bi) in b.bodies.balls.iter().enumerate() {
@@ -240,7 +232,7 @@ impl ForceElement for BallPocketContact {
     }
 
     fn signals(&self) -> Vec<SignalSpec> {
-        let z = self.bearing.geometry.ball_count;
+        let z = self.bearing.geometry().ball_count;
         let mut v = Vec::with_capacity(2 * z + 4);
         for j in 0..z {
             v.push(SignalSpec::new(format!("ball{j}.pocket_force"), "N"));

@@ -11,16 +11,16 @@
 //! moments are summed on the ball and, reversed, on the ring (Eqs. 9–12). Contact damping
 //! c = 2ζ√(k_c m_b) acts on the rate of overlap; the normal force never pulls.
 
-use super::{
-    BearingBodies, BearingData, BoundBodies, ContactTable, build_error, groove_centre, strip_weights,
-};
+use super::{BoundBodies, ContactTable, PreparedDynamics, groove_centre, strip_weights};
+use crate::component_made::component_made_serde;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
-use raceway_core::model::{BodyRef, BuildError, Context, Loads, Resolver};
+use raceway_core::model::{BodyRef, BuildError, Context, Loads};
 use raceway_tribology::ehl::{FilmInput, FilmThickness};
 use raceway_tribology::traction::TractionInput;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// Which race.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -156,30 +156,78 @@ impl Bound {
 }
 
 /// The ball–race contact element of one race (scene tag `ball_race_contact`); the bearing
-/// component adds one per race.
-#[derive(Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// component makes one per race, bound to its bodies and sharing its prepared bearing.
+#[derive(Debug)]
 pub struct BallRaceContact {
     /// Element name (signals are `<name>.ball<j>.load`, ...).
     pub name: String,
     /// Inner or outer race.
     pub race: Race,
-    /// The bodies.
-    pub bodies: BearingBodies,
-    /// The bearing.
-    pub bearing: BearingData,
-    #[serde(skip)]
-    bound: Option<Bound>,
-    #[serde(skip)]
+    /// The bearing, shared with its other elements.
+    pub bearing: Arc<PreparedDynamics>,
+    bound: Bound,
     state: Vec<ContactState>,
-    #[serde(skip)]
     ring_load: [f64; 6],
 }
 
+component_made_serde!(BallRaceContact, "ball_race_contact", "with a `dynamics` table (one per race)");
+
 impl BallRaceContact {
-    /// A new element (the component's constructor).
-    pub fn new(name: String, race: Race, bodies: BearingBodies, bearing: BearingData) -> Self {
-        BallRaceContact { name, race, bodies, bearing, bound: None, state: Vec::new(), ring_load: [0.0; 6] }
+    /// The element of race `race` of `bearing` on `bodies` (the component's constructor):
+    /// checks the strips and damping, tabulates the race's Hertz data.
+    pub(crate) fn new(
+        name: String,
+        race: Race,
+        bearing: Arc<PreparedDynamics>,
+        bodies: BoundBodies,
+    ) -> Result<Self, BuildError> {
+        let g = bearing.geometry();
+        let dy = &bearing.spec;
+        if !(1..=200).contains(&dy.strips) {
+            return Err(BuildError::at("dynamics.strips", "use 1 to 200 strips per contact ellipse"));
+        }
+        if !(dy.damping_ratio >= 0.0 && dy.damping_ratio.is_finite()) {
+            return Err(BuildError::at("dynamics.damping_ratio", "must not be negative"));
+        }
+        let inner = race == Race::Inner;
+        let table = ContactTable::new(g, inner)?;
+        let d = g.ball_diameter;
+        let f = if inner { g.inner_conformity } else { g.outer_conformity };
+        let sense = bearing.bearing.sense();
+        let shift = bearing.bearing.preload_shift;
+        if !shift.is_finite() || shift.abs() > g.centre_distance {
+            return Err(BuildError::at(
+                "dynamics.preload_shift",
+                format!(
+                    "must be smaller than the curvature-centre distance A0 = {:.4} mm",
+                    g.centre_distance * 1e3
+                ),
+            ));
+        }
+        let (free_distance, [axial_offset, locus_radius]) = groove_centre(g, inner, sense, shift);
+        let (weights, xi) = strip_weights(dy.strips);
+        let bound = Bound {
+            bodies,
+            table,
+            inner,
+            sense,
+            free_distance,
+            locus_radius,
+            axial_offset,
+            half_d: 0.5 * d,
+            rbar: 2.0 * f * d / (2.0 * f + 1.0),
+            ball_mass: g.ball_mass,
+            viscosity: g.lubricant.viscosity.value(),
+            pressure_viscosity: g.lubricant.pressure_viscosity.value(),
+            pressure_shape: xi.iter().map(|x| (1.0 - x * x).max(0.0).sqrt()).collect(),
+            inputs: vec![TractionInput::default(); xi.len()],
+            mu: vec![[0.0; 2]; xi.len()],
+            xz: vec![(0.0, 0.0); xi.len()],
+            weights,
+            xi,
+        };
+        let state = vec![ContactState::default(); g.ball_count];
+        Ok(BallRaceContact { name, race, bearing, bound, state, ring_load: [0.0; 6] })
     }
 
     /// Per-ball contact states of the last evaluation.
@@ -200,60 +248,9 @@ impl ForceElement for BallRaceContact {
         Some(&self.name)
     }
 
-    fn bind(&mut self, r: &mut Resolver) -> Result<(), BuildError> {
-        let g = self.bearing.geometry().map_err(build_error)?;
-        let bodies = self.bodies.resolve(r, g.ball_count)?;
-        let dy = &self.bearing.dynamics;
-        if !(1..=200).contains(&dy.strips) {
-            return Err(BuildError::at("dynamics.strips", "use 1 to 200 strips per contact ellipse"));
-        }
-        if !(dy.damping_ratio >= 0.0 && dy.damping_ratio.is_finite()) {
-            return Err(BuildError::at("dynamics.damping_ratio", "must not be negative"));
-        }
-        let inner = self.race == Race::Inner;
-        let table = ContactTable::new(&g, inner)?;
-        let d = g.ball_diameter;
-        let f = if inner { g.inner_conformity } else { g.outer_conformity };
-        let sense = self.bearing.thrust_direction.sense();
-        let shift = dy.preload_shift.map_or(0.0, |l| l.value());
-        if !shift.is_finite() || shift.abs() > g.centre_distance {
-            return Err(BuildError::at(
-                "dynamics.preload_shift",
-                format!(
-                    "must be smaller than the curvature-centre distance A0 = {:.4} mm",
-                    g.centre_distance * 1e3
-                ),
-            ));
-        }
-        let (free_distance, [axial_offset, locus_radius]) = groove_centre(&g, inner, sense, shift);
-        let (weights, xi) = strip_weights(dy.strips);
-        self.state = vec![ContactState::default(); g.ball_count];
-        self.bound = Some(Bound {
-            bodies,
-            table,
-            inner,
-            sense,
-            free_distance,
-            locus_radius,
-            axial_offset,
-            half_d: 0.5 * d,
-            rbar: 2.0 * f * d / (2.0 * f + 1.0),
-            ball_mass: g.ball_mass,
-            viscosity: g.lubricant.viscosity.value(),
-            pressure_viscosity: g.lubricant.pressure_viscosity.value(),
-            pressure_shape: xi.iter().map(|x| (1.0 - x * x).max(0.0).sqrt()).collect(),
-            inputs: vec![TractionInput::default(); xi.len()],
-            mu: vec![[0.0; 2]; xi.len()],
-            xz: vec![(0.0, 0.0); xi.len()],
-            weights,
-            xi,
-        });
-        Ok(())
-    }
-
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
-        let Some(b) = &mut self.bound else { return };
-        let dy = &self.bearing.dynamics;
+        let b = &mut self.bound;
+        let dy = &self.bearing.spec;
         let ring_frame = if b.inner { b.bodies.inner } else { b.bodies.outer };
         let ring = ring_frame.kinematics(ctx);
         let o = ring.position;
@@ -359,7 +356,7 @@ impl ForceElement for BallRaceContact {
 
     /// Σ 0.4 K(α) δ^2.5 over loaded balls (the Hertz potential at the current contact angle).
     fn potential_energy(&self, ctx: &Context) -> f64 {
-        let Some(b) = &self.bound else { return 0.0 };
+        let b = &self.bound;
         let ring = if b.inner { b.bodies.inner } else { b.bodies.outer }.kinematics(ctx);
         let mut e = 0.0;
         for &bi in &b.bodies.balls {
@@ -372,7 +369,7 @@ impl ForceElement for BallRaceContact {
     }
 
     fn signals(&self) -> Vec<SignalSpec> {
-        let z = self.bearing.geometry.ball_count;
+        let z = self.bearing.geometry().ball_count;
         let mut v = Vec::with_capacity(5 * z + 7);
         for j in 0..z {
             v.push(SignalSpec::new(format!("ball{j}.load"), "N"));
@@ -394,9 +391,10 @@ impl ForceElement for BallRaceContact {
     fn write_signals(&self, out: &mut [f64]) {
         let z = self.state.len();
         for (j, s) in self.state.iter().enumerate() {
-            let film = match &self.bound {
-                Some(b) if s.load > 0.0 => film_of(self.bearing.dynamics.film.as_ref(), b, s, s.sin_cos.1),
-                _ => 0.0,
+            let film = if s.load > 0.0 {
+                film_of(self.bearing.spec.film.as_ref(), &self.bound, s, s.sin_cos.1)
+            } else {
+                0.0
             };
             out[5 * j..5 * j + 5].copy_from_slice(&[
                 s.load,
