@@ -10,10 +10,13 @@
 //!   `traction` table. With `user_linear` it is a linear drag −slope·N·v, so the motion has the
 //!   closed form v(t) = v0·e^(−slope·N·t/m) that the tests check.
 
-use raceway_core::element::ForceElement;
-use raceway_core::math::Vec3;
-use raceway_core::model::{BodyRef, BuildError, Context, Loads, Resolver};
-use raceway_core::units::{Dimension, Force, Kind, Quantity};
+//!
+//! It is the worked example of docs/plugins.md: the plugin contract comes from
+//! `raceway_core::prelude`, and `src/bin/raceway-user.rs` is the raceway CLI with this crate
+//! linked in.
+
+use raceway_core::prelude::*;
+use raceway_core::units::{Dimension, Force, Kind};
 use raceway_tribology::traction::{TractionInput, TractionLaw};
 use serde::{Deserialize, Serialize};
 
