@@ -29,9 +29,9 @@
 #
 # Environment: RACEWAY (default target/release/raceway under the repo root: the git work tree
 # of the current folder, else this script's parent folder), SLURM_CHECK_DURATION (simulated
-# time of each case, default "30 s": about 2 minutes a shard on an idle 2-core machine; raise
-# it on a faster one if task 2 finishes before its limit), SLURM_CHECK_KEEP=1 keeps the
-# temporary folder.
+# time of each case, default "12 s": about 2.5 minutes a shard on an idle 2-core machine, 7 to
+# 8 minutes in all; raise it on a faster one if task 2 finishes before its limit),
+# SLURM_CHECK_KEEP=1 keeps the temporary folder.
 set -uo pipefail
 
 started_at=$SECONDS
@@ -49,10 +49,14 @@ case $RACEWAY in /*) ;; *) RACEWAY=$root/$RACEWAY ;; esac
 
 N=3
 scene=$root/scenes/quickstart-jeffcott.toml # absolute: the scene path is part of the plan
-duration=${SLURM_CHECK_DURATION:-30 s}
-# the sweep's arguments, the same for every task, the resubmission and the unsharded run
+duration=${SLURM_CHECK_DURATION:-12 s}
+# The sweep's arguments, the same for every task, the resubmission and the unsharded run: the
+# quickstart Jeffcott rotor at 11 speeds. A step of at most 1 µs makes each case cost about 3 s
+# of wall time per simulated second (~35 s a case, ~2.5 min a shard of 4) while its records
+# stay small (1 kHz, 3 channels): a shard must outlast the 60-90 s it takes Slurm to kill it.
 sweep_args=("$scene" --speeds 2000:7000:500rpm --duration "$duration" --settle "1 s"
-    --channels disk.position.y --no-report)
+    --set 'simulation.max_step="1e-6 s"' --set 'output.rate="1 kHz"'
+    --set 'output.channels=["disk.position"]' --channels disk.position.y --no-report)
 
 # ---- the temporary folder and the exit trap ------------------------------------------------
 tmp=$(mktemp -d /tmp/raceway-slurm-check.XXXXXX) || fail "cannot make a temporary folder"

@@ -1,0 +1,243 @@
+//! The scene component `angular_contact_ball_bearing`.
+//!
+//! Without a `dynamics` table the component adds the paper's "spring–rotor" bearing: the
+//! element [`crate::spring_element::BallBearingSpring`] between its `node` (the inner ring, e.g.
+//! `rotor.n1`) and ground. With one it expands into the dynamic bearing (every ball and the cage
+//! as bodies, [`crate::dynamics`]), or, built for analysis, into its Jones–Harris equivalent.
+//! Without a `node` the component only describes the bearing, for `raceway quasistatic`. Its
+//! `quasistatic` table gives the operating point of the Jones–Harris model (§3.2,
+//! [`crate::quasistatic`]): loads on the inner ring and/or prescribed ring displacements (a
+//! preload by force or by displacement), a speed, the raceway control and which inertia terms to
+//! include.
+//!
+//! Frame: raceway's (x axial). The DOF order of loads, displacements and the 5×5 stiffness is
+//! (axial u_x, radial u_y, radial u_z, tilt θ_y, tilt θ_z); `thrust_direction` "+x" means the
+//! bearing takes thrust that pushes the shaft towards +x (see [`crate::spring`]).
+//!
+//! Files: this one holds the component (its scene table and its `build`); `operating.rs` the
+//! `quasistatic` operating point; `dynamic.rs` the expansion into the dynamic bearing (balls,
+//! cage, contact elements); `scene.rs` the reader of a scene's bearings. The spring element is
+//! [`crate::spring_element`], the thrust direction [`crate::thrust`].
+
+mod dynamic;
+mod operating;
+mod scene;
+
+pub use crate::spring_element::{BallBearingSpring, SpringOptions};
+pub use crate::thrust::ThrustDirection;
+pub use operating::{QuasiStaticSpec, RingDisplacement, RingLoad};
+pub use scene::{SceneBearing, bearings_in};
+
+use crate::dynamics::equivalent::BallBearingQuasiStatic;
+use crate::dynamics::{DynamicsSpec, PreparedDynamics};
+use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, LubricantSpec};
+use crate::prepared::{Preload, PreparedBearing};
+use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating, RingDof};
+use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibrium};
+use raceway_core::fem::material::MaterialSpec;
+use raceway_core::model::{BuildError, BuildPurpose, Component, ModelBuilder};
+use raceway_tribology::hertz::HertzMethod;
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// An angular-contact ball bearing in a scene.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BallBearingComponent {
+    /// Unique name (also the spring element's name).
+    pub name: String,
+    /// Rotor node carrying the inner ring, `body.node` (e.g. `rotor.n1`); without it the
+    /// component adds nothing to the model.
+    #[serde(default)]
+    pub node: Option<String>,
+    /// Thrust direction carried: "+x" (default) or "-x".
+    #[serde(default)]
+    pub thrust_direction: ThrustDirection,
+    /// Rolling geometry.
+    pub geometry: GeometrySpec,
+    /// Cage.
+    #[serde(default)]
+    pub cage: Option<CageSpec>,
+    /// Ball material (default Table-2 steel 208 GPa, 0.3, 7800 kg/m³).
+    #[serde(default)]
+    pub ball_material: Option<MaterialSpec>,
+    /// Ring material (default Table-2 steel).
+    #[serde(default)]
+    pub race_material: Option<MaterialSpec>,
+    /// Lubricant (default the paper's Table-2 oil).
+    #[serde(default)]
+    pub lubricant: Option<LubricantSpec>,
+    /// Hertz solution: "exact" (default), "hamrock_brewe" or "hamrock1994".
+    #[serde(default)]
+    pub hertz: HertzMethod,
+    /// Spring-element options.
+    #[serde(default)]
+    pub spring: SpringOptions,
+    /// Jones–Harris operating point (for a dynamic bearing: the initial state).
+    #[serde(default)]
+    pub quasistatic: QuasiStaticSpec,
+    /// Present: the bearing is dynamic — every ball and the cage are bodies (paper Eqs. 1–32,
+    /// [`crate::dynamics`]) instead of the 5-DOF spring.
+    #[serde(default)]
+    pub dynamics: Option<DynamicsSpec>,
+}
+
+pub(crate) fn build_error(e: GeometryError) -> BuildError {
+    BuildError::at(&e.key, e.message)
+}
+
+impl BallBearingComponent {
+    /// The checked geometry.
+    pub fn geometry(&self) -> Result<BearingGeometry, GeometryError> {
+        BearingGeometry::new(
+            &self.geometry,
+            self.cage.as_ref(),
+            self.ball_material.as_ref(),
+            self.race_material.as_ref(),
+            self.lubricant,
+            self.hertz,
+        )
+    }
+
+    /// The Jones–Harris options of the `quasistatic` table.
+    fn options(&self) -> JonesHarrisOptions {
+        let q = &self.quasistatic;
+        JonesHarrisOptions { control: q.control, centrifugal: q.centrifugal, gyroscopic: q.gyroscopic }
+    }
+
+    /// The preload as the scene gives it (a dynamic bearing's `dynamics.preload` or
+    /// `dynamics.preload_shift`; none otherwise).
+    fn preload(&self) -> Result<Preload, GeometryError> {
+        let Some(dy) = &self.dynamics else { return Ok(Preload::None) };
+        match (dy.preload_shift, dy.preload) {
+            (Some(_), Some(_)) => Err(GeometryError {
+                key: "dynamics.preload".into(),
+                message:
+                    "give the preload either as a force (`preload`) or as a shift (`preload_shift`), not both"
+                        .into(),
+            }),
+            (Some(s), None) => Ok(Preload::Shift(s.value())),
+            (None, None) => Ok(Preload::None),
+            (None, Some(f)) => Ok(Preload::Force(f.value())),
+        }
+    }
+
+    /// The bearing prepared once: checked geometry, thrust direction, the preload resolved to
+    /// its shift (one static Jones–Harris solution for a force preload), and the Jones–Harris
+    /// model with the scene's options and that shift.
+    pub fn prepare(&self) -> Result<PreparedBearing, GeometryError> {
+        self.prepare_with(self.geometry()?)
+    }
+
+    /// [`Self::prepare`] with the geometry already checked.
+    fn prepare_with(&self, geometry: BearingGeometry) -> Result<PreparedBearing, GeometryError> {
+        let preload = self.preload()?;
+        PreparedBearing::new(geometry, self.thrust_direction, self.options(), preload)
+    }
+
+    /// The Jones–Harris model of this bearing with the scene's options (and, for a dynamic
+    /// bearing, its preload shift).
+    pub fn jones_harris(&self) -> Result<JonesHarris, GeometryError> {
+        Ok(self.prepare()?.jones_harris)
+    }
+
+    /// The fixed-position preload shift of a dynamic bearing (m): `dynamics.preload_shift`, or
+    /// the static Jones–Harris axial displacement under `dynamics.preload` (0 without either).
+    pub fn preload_shift(&self) -> Result<f64, GeometryError> {
+        Ok(self.prepare()?.preload_shift)
+    }
+
+    /// The traction-consistent steady state of this dynamic bearing at shaft speed `speed`
+    /// (rad/s) under the `quasistatic` operating point, which must be a pure axial load
+    /// ([`crate::traction_equilibrium`]); started from the Jones–Harris solution there. The
+    /// bearing is prepared once: the start and the solution see the same preload shift and
+    /// the traction law with the bearing's lubricant, as the dynamic elements do.
+    pub fn traction_equilibrium(&self, speed: f64) -> Result<TractionEquilibrium, GeometryError> {
+        let err = |key: &str, message: String| GeometryError { key: key.into(), message };
+        let dy = self.dynamics.as_ref().ok_or_else(|| {
+            err("dynamics", "the traction equilibrium needs a dynamic bearing (a `dynamics` table)".into())
+        })?;
+        let op = self.operating(speed)?;
+        let axial = match op.dofs {
+            [RingDof::Force(f), rest @ ..] if rest.iter().all(|d| *d == RingDof::Force(0.0)) => f,
+            _ => {
+                return Err(err(
+                    "quasistatic.load",
+                    "the traction equilibrium is written for a pure axial load (a force, no prescribed \
+                     displacement) only"
+                        .into(),
+                ));
+            }
+        };
+        let prepared = PreparedDynamics::new(self.prepare()?, dy);
+        let start = prepared
+            .bearing
+            .jones_harris
+            .solve(&op)
+            .map_err(|e| err("quasistatic", format!("the Jones–Harris start failed: {e}")))?;
+        axial_traction_equilibrium(&prepared, speed, axial, &start)
+            .map_err(|e| err("dynamics", e.to_string()))
+    }
+
+    /// The operating point at inner-ring speed `speed` (rad/s); errors name the key of a DOF
+    /// given both a load and a displacement.
+    pub fn operating(&self, speed: f64) -> Result<Operating, GeometryError> {
+        let (l, d) = (&self.quasistatic.load, &self.quasistatic.displacement);
+        let loads = [
+            l.axial.map(|v| v.value()),
+            l.radial_y.map(|v| v.value()),
+            l.radial_z.map(|v| v.value()),
+            l.moment_y.map(|v| v.value()),
+            l.moment_z.map(|v| v.value()),
+        ];
+        let disps = [
+            d.axial.map(|v| v.value()),
+            d.radial_y.map(|v| v.value()),
+            d.radial_z.map(|v| v.value()),
+            d.tilt_y.map(|v| v.value()),
+            d.tilt_z.map(|v| v.value()),
+        ];
+        let names = ["axial", "radial_y", "radial_z", "moment_y", "moment_z"];
+        let mut dofs = [RingDof::Force(0.0); 5];
+        for i in 0..5 {
+            dofs[i] = match (loads[i], disps[i]) {
+                (Some(_), Some(_)) => {
+                    return Err(GeometryError {
+                        key: format!("quasistatic.load.{}", names[i]),
+                        message: "this DOF has both a load and a prescribed displacement: give one".into(),
+                    });
+                }
+                (Some(f), None) => RingDof::Force(f),
+                (None, Some(x)) => RingDof::Displacement(x),
+                (None, None) => RingDof::Force(0.0),
+            };
+        }
+        if !speed.is_finite() {
+            return Err(GeometryError { key: "quasistatic.speed".into(), message: "must be finite".into() });
+        }
+        Ok(Operating { speed, dofs })
+    }
+}
+
+#[typetag::serde(name = "angular_contact_ball_bearing")]
+impl Component for BallBearingComponent {
+    fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
+        let geometry = self.geometry().map_err(build_error)?;
+        self.operating(0.0).map_err(build_error)?;
+        let Some(node) = &self.node else { return Ok(()) };
+        let Some(dy) = &self.dynamics else {
+            let bearing = Arc::new(self.prepare_with(geometry).map_err(build_error)?);
+            let spring = BallBearingSpring::new(self.name.clone(), node, self.spring, bearing, b)?;
+            b.add_element(Box::new(spring));
+            return Ok(());
+        };
+        let prepared = Arc::new(PreparedDynamics::new(self.prepare_with(geometry).map_err(build_error)?, dy));
+        if b.purpose() == BuildPurpose::Analysis {
+            let (host, _) = self.add_inner_ring(b, node, dy)?;
+            let e = BallBearingQuasiStatic::new(self.name.clone(), host, b.structure(), prepared)?;
+            b.add_element(Box::new(e));
+            return Ok(());
+        }
+        self.build_dynamic(b, node, prepared)
+    }
+}
