@@ -29,8 +29,8 @@
 #
 # Environment: RACEWAY (default target/release/raceway under the repo root: the git work tree
 # of the current folder, else this script's parent folder), SLURM_CHECK_DURATION (simulated
-# time of each case, default "12 s": about 2.5 minutes a shard on an idle 2-core machine, 7 to
-# 8 minutes in all; raise it on a faster one if task 2 finishes before its limit),
+# time of each case, default "12 s": about 2.5 minutes a shard on a 2-core machine, about 9
+# minutes in all; raise it on a faster one if task 2 finishes before its limit),
 # SLURM_CHECK_KEEP=1 keeps the temporary folder.
 set -uo pipefail
 
@@ -101,7 +101,7 @@ if ! have_slurm; then
 fi
 
 # Never talk to another Slurm: our own config, no variables of an enclosing job.
-for v in $(compgen -e | grep '^SLURM_'); do unset "$v"; done
+for v in $(compgen -e | grep '^SLURM_' | grep -v '^SLURM_CHECK_'); do unset "$v"; done
 export SLURM_CONF=$tmp/slurm.conf
 
 # munge: our own key and socket (munged refuses root's defaults without --force)
@@ -181,6 +181,12 @@ done
 [ -n "$idle" ] || skip "the node is not idle 60 s after slurmd started: $(sinfo -h -o '%T %E' 2>&1 | head -n 1)"
 
 # ---- 2. the job array -----------------------------------------------------------------------
+# The unsharded sweep to compare with, run directly (not through Slurm) beside the jobs: it
+# keeps both CPUs busy, and the slower the shards, the surer task 2 outlasts its limit.
+"$RACEWAY" sweep "${sweep_args[@]}" --jobs 1 --out "$tmp/out/unsharded" >log/unsharded.out 2>&1 &
+unsharded=$!
+pids+=("$unsharded") # stopped on the way out if still running
+
 # docs/cluster.md's sweep.sbatch, for this node and this sweep, with --resume always
 {
     cat <<EOF
@@ -258,9 +264,6 @@ say "merge refuses the shards: $(grep -m 1 'did not finish' log/merge-early.out 
 submit --array=2
 again=$jid
 say "resubmitted task 2 (job $again) with --resume"
-# the unsharded sweep, directly, while task 2 runs again (--jobs is not part of the results)
-"$RACEWAY" sweep "${sweep_args[@]}" --jobs "$cpus" --out "$tmp/out/unsharded" >log/unsharded.out 2>&1 ||
-    { cat log/unsharded.out >&2; fail "the unsharded sweep exited $?"; }
 wait_for "$again"
 s=$(field "${again}_2" JobState)
 [ "$s" = COMPLETED ] || { logs_to_stderr; fail "the resubmitted task 2 ended $s"; }
@@ -269,6 +272,9 @@ resumed=$(sed -n 's/^resumed the sweep in [^:]*: \(.*\)$/\1/p' logs/sweep-"${aga
 grep -q 'continued from their checkpoints' <<<"$resumed" && ! grep -q ' 0 continued' <<<"$resumed" ||
     { logs_to_stderr; fail "the resubmitted task continued no case from a checkpoint ($resumed)"; }
 
+wait "$unsharded"
+rc=$?
+[ $rc = 0 ] || { cat log/unsharded.out >&2; fail "the unsharded sweep exited $rc"; }
 "$RACEWAY" merge out/merged out/shard-1 out/shard-2 out/shard-3 >log/merge.out 2>&1 ||
     { cat log/merge.out >&2; fail "merge exited $?"; }
 same=0
@@ -282,6 +288,10 @@ for f in sweep.csv sweep.json plan.json waterfall.npy; do
     [ -f "out/unsharded/$f" ] || fail "the unsharded sweep wrote no $f"
 done
 cases=$(sed -n 's/^sweep of \([0-9]*\) cases.*/\1/p' log/unsharded.out)
-for f in out/merged/*; do [ -f "$f" ] && [ ! -f "out/unsharded/$(basename "$f")" ] && fail "merge wrote $(basename "$f"), the unsharded sweep did not"; done
+# merge always writes the report (the unsharded run was told --no-report); nothing else extra
+for f in out/merged/*; do
+    b=$(basename "$f")
+    [ -f "$f" ] && [ "$b" != report.html ] && [ ! -f "out/unsharded/$b" ] && fail "merge wrote $b, the unsharded sweep did not"
+done
 
 echo "slurm-check: ok ($N shards of $cases cases on Slurm $(sinfo -V | awk '{print $2}'); task 2 killed by its 1-minute time limit after $run2 with $interrupted cases unfinished, merge refused it; resubmitted with --resume: $resumed; merged = unsharded, $same files identical (cmp); $((SECONDS - started_at)) s)"
