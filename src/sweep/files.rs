@@ -26,15 +26,11 @@ pub fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n', '\r']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
 }
 
-/// Writes `bytes` to `path` whole: under a temporary name beside it, then renamed.
+/// Writes `bytes` to `path` whole: under a temporary name beside it, then renamed (the run
+/// folder's [`write_atomic`](raceway_core::record::run_dir::write_atomic), with the path in the
+/// error).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&tmp, bytes)
-        .and_then(|()| std::fs::rename(&tmp, path))
-        .inspect_err(|_| {
-            let _ = std::fs::remove_file(&tmp);
-        })
+    raceway_core::record::run_dir::write_atomic(path, bytes)
         .with_context(|| format!("cannot write {}", path.display()))
 }
 

@@ -100,7 +100,8 @@ impl Driver {
         RunError::Solver { message, t: 0.0, dir: self.dir_name(), summary: Box::new(self.summary.clone()) }
     }
 
-    /// The disk has no room for the rest of the run.
+    /// The disk has no room for the rest of the run (or a record could not be written): a
+    /// failed run that resumes once there is room.
     pub(super) fn no_space(&mut self, message: String) -> RunError {
         self.conclude("failed", Some(message.clone()), true);
         RunError::Output {
@@ -140,13 +141,7 @@ impl Driver {
         };
         self.summary.samples = rows;
         self.dir.release_reserve();
-        self.conclude("failed", Some(message.clone()), true);
-        RunError::Output {
-            message,
-            t: self.summary.t_reached,
-            dir: self.dir_name(),
-            summary: Box::new(self.summary.clone()),
-        }
+        self.no_space(message)
     }
 
     /// Write a checkpoint at the integrator's current step (the records synced first).
