@@ -15,6 +15,10 @@
 //! case's speed as a constant (ramps become constants) before the scene is read, then `--set`,
 //! `--duration` (`simulation.duration`), `--settle` (`output.start`) and the case's `--vary`
 //! values apply, in that order (so `--set` can hold one speed fixed).
+//!
+//! (This file is over 600 lines: planning, running, resuming, assembling and merging share the
+//! `Plan`, the case layout and the shard file, and have grown together. Its split into those
+//! stages, with the plugin-neutral sweep of issue 13, is still to be done.)
 
 pub mod files;
 pub mod grid;
