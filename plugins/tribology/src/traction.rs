@@ -1,5 +1,8 @@
 //! Traction (friction) coefficient laws of lubricated and dry contacts (physics-notes §4.2).
 //!
+//! (Over 700 lines, kept whole: one idea, the `TractionLaw` contract and its four built-in laws
+//! with their tests; splitting one law per file is the natural next cut if a fifth is added.)
+//!
 //! A [`TractionLaw`] maps the slip velocity in the contact plane (plus entrainment speed, local
 //! pressure and film thickness) to a traction-coefficient vector μ⃗ that opposes the slip:
 //! μ⃗ = −μ(|v_s|)·v_s/|v_s| (notes §4.2, "vector use"). Built-ins:
