@@ -13,7 +13,7 @@
 //! elements, and keeps M⁻¹ out of K_eff and C_eff.
 
 use crate::body::NODE_DOFS;
-use crate::math::{DMatrix, DVector};
+use crate::math::{DMatrix, DVector, Quat, Vec3, quat_from_slice, quat_to_array};
 use crate::model::{ElementFilter, Model};
 
 /// Why an analysis cannot run.
@@ -30,19 +30,128 @@ pub enum AnalysisError {
     Singular(String),
 }
 
-/// One generalised coordinate of a flexible body.
+/// One generalised coordinate of the linearised system: a flexible body's node DOF, or a
+/// translation or small rotation of a rigid body (a housing, a sleeve).
+///
+/// A rigid body's coordinates are the displacement of its centre of mass and the small inertial
+/// rotation φ that takes its initial orientation q₀ to q = exp(φ) q₀ (read back as the rotation
+/// vector of q q₀⁻¹); their rates are the velocity and the inertial angular velocity. The
+/// generalised forces are the force and the torque about the centre of mass (exact to first
+/// order in φ, as everything linearised here).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Dof {
-    /// flexible body index
-    pub flex: usize,
-    /// node index
-    pub node: usize,
-    /// 0..5: u_x, u_y, u_z, θ_y, θ_z
-    pub component: usize,
-    /// index of q in the state vector
-    pub state: usize,
-    /// index of q̇ in the state vector
-    pub state_rate: usize,
+pub enum Dof {
+    /// A DOF of a flexible-body node.
+    Node {
+        /// flexible body index
+        flex: usize,
+        /// node index
+        node: usize,
+        /// 0..5: u_x, u_y, u_z, θ_y, θ_z
+        component: usize,
+        /// index of q in the state vector
+        state: usize,
+        /// index of q̇ in the state vector
+        state_rate: usize,
+    },
+    /// A DOF of a rigid body.
+    Rigid {
+        /// rigid body index
+        body: usize,
+        /// 0..6: u_x, u_y, u_z, θ_x, θ_y, θ_z (inertial axes)
+        component: usize,
+        /// offset of the body's 13 state entries
+        offset: usize,
+        /// the orientation the small rotations are measured from
+        q0: Quat,
+    },
+}
+
+/// Names of a rigid body's six analysis DOFs.
+pub const RIGID_DOF_NAMES: [&str; 6] = ["u_x", "u_y", "u_z", "theta_x", "theta_y", "theta_z"];
+
+impl Dof {
+    /// The coordinate's value in state `y`.
+    pub fn read(&self, y: &[f64]) -> f64 {
+        match *self {
+            Dof::Node { state, .. } => y[state],
+            Dof::Rigid { component, offset, .. } if component < 3 => y[offset + component],
+            Dof::Rigid { component, offset, q0, .. } => rotation_of(y, offset, &q0)[component - 3],
+        }
+    }
+
+    /// Set the coordinate to `v` in state `y` (the body's other coordinates kept).
+    pub fn write(&self, y: &mut [f64], v: f64) {
+        match *self {
+            Dof::Node { state, .. } => y[state] = v,
+            Dof::Rigid { component, offset, .. } if component < 3 => y[offset + component] = v,
+            Dof::Rigid { component, offset, q0, .. } => {
+                let mut phi = rotation_of(y, offset, &q0);
+                phi[component - 3] = v;
+                let q = Quat::from_scaled_axis(phi) * q0;
+                y[offset + 3..offset + 7].copy_from_slice(&quat_to_array(&q));
+            }
+        }
+    }
+
+    /// Set the coordinate's rate to `v` in state `y` (a rigid body's angular velocity in
+    /// inertial axes; the state keeps it in body axes).
+    pub fn write_rate(&self, y: &mut [f64], v: f64) {
+        match *self {
+            Dof::Node { state_rate, .. } => y[state_rate] = v,
+            Dof::Rigid { component, offset, .. } if component < 3 => y[offset + 7 + component] = v,
+            Dof::Rigid { component, offset, .. } => {
+                let q = quat_from_slice(&y[offset + 3..offset + 7]);
+                let mut w = q * Vec3::new(y[offset + 10], y[offset + 11], y[offset + 12]);
+                w[component - 3] = v;
+                let wb = q.inverse_transform_vector(&w);
+                y[offset + 10..offset + 13].copy_from_slice(wb.as_slice());
+            }
+        }
+    }
+
+    /// The coordinate's rate in state `y`.
+    pub fn read_rate(&self, y: &[f64]) -> f64 {
+        match *self {
+            Dof::Node { state_rate, .. } => y[state_rate],
+            Dof::Rigid { component, offset, .. } if component < 3 => y[offset + 7 + component],
+            Dof::Rigid { component, offset, .. } => {
+                let q = quat_from_slice(&y[offset + 3..offset + 7]);
+                (q * Vec3::new(y[offset + 10], y[offset + 11], y[offset + 12]))[component - 3]
+            }
+        }
+    }
+
+    /// `body.node.u_x` or `body.u_x`.
+    pub fn label(&self, model: &Model) -> String {
+        let s = &model.structure;
+        match *self {
+            Dof::Node { flex, node, component, .. } => {
+                let f = &s.flex[flex];
+                format!(
+                    "{}.{}.{}",
+                    f.name,
+                    f.nodes[node].name,
+                    crate::body::flexible::NODE_DOF_NAMES[component]
+                )
+            }
+            Dof::Rigid { body, component, .. } => {
+                format!("{}.{}", s.rigid[body].name, RIGID_DOF_NAMES[component])
+            }
+        }
+    }
+
+    /// (flexible body, node, component) of a node DOF.
+    pub fn node(&self) -> Option<(usize, usize, usize)> {
+        match *self {
+            Dof::Node { flex, node, component, .. } => Some((flex, node, component)),
+            Dof::Rigid { .. } => None,
+        }
+    }
+}
+
+/// The small inertial rotation of the rigid body at `offset` since `q0`.
+fn rotation_of(y: &[f64], offset: usize, q0: &Quat) -> Vec3 {
+    (quat_from_slice(&y[offset + 3..offset + 7]) * q0.inverse()).scaled_axis()
 }
 
 /// The linearised system at an operating point, on the free DOFs.
@@ -62,16 +171,11 @@ pub struct Linearization {
     pub damping: DMatrix<f64>,
 }
 
-/// The free DOFs of every flexible body; an error if the model has free rigid bodies.
+/// Every DOF an analysis may move: the free DOFs of every flexible body, then the six of every
+/// rigid body (see [`analysis_dofs`] for the ones an analysis keeps). An error if the model has
+/// no flexible body or nothing can move.
 pub fn free_dofs(model: &Model) -> Result<Vec<Dof>, AnalysisError> {
     let s = &model.structure;
-    if !s.rigid.is_empty() {
-        let names: Vec<_> = s.rigid.iter().take(5).map(|b| format!("`{}`", b.name)).collect();
-        return Err(AnalysisError::Unsupported(format!(
-            "linearised analyses work on flexible bodies (rotors) only; this scene has free rigid bodies: {}",
-            names.join(", ")
-        )));
-    }
     if s.flex.is_empty() {
         return Err(AnalysisError::Unsupported(
             "the scene has no flexible body (no `shaft` or `linear_flexible_body`)".into(),
@@ -82,7 +186,7 @@ pub fn free_dofs(model: &Model) -> Result<Vec<Dof>, AnalysisError> {
         let o = s.layout.flex_offset[fi];
         let n = f.dofs();
         for i in f.free_dofs() {
-            dofs.push(Dof {
+            dofs.push(Dof::Node {
                 flex: fi,
                 node: i / NODE_DOFS,
                 component: i % NODE_DOFS,
@@ -91,10 +195,85 @@ pub fn free_dofs(model: &Model) -> Result<Vec<Dof>, AnalysisError> {
             });
         }
     }
+    for (bi, b) in s.rigid.iter().enumerate() {
+        let offset = s.layout.rigid_offset[bi];
+        for component in 0..6 {
+            dofs.push(Dof::Rigid { body: bi, component, offset, q0: b.orientation });
+        }
+    }
     if dofs.is_empty() {
         return Err(AnalysisError::Unsupported("every DOF of the scene is fixed: nothing can move".into()));
     }
     Ok(dofs)
+}
+
+/// The DOFs the analyses work on: [`free_dofs`] less the directions of rigid bodies that nothing
+/// holds and nothing loads at the start (a sleeve's spin about its axis: no element resists
+/// it, so it stays where it starts). A rigid body that nothing holds in any direction, or that
+/// is loaded along a direction nothing holds, is refused with those directions named. "Holds"
+/// is judged at the start (the scene's initial state): a support that only engages after the
+/// body has moved (a clearance) counts as none.
+pub fn analysis_dofs(model: &mut Model) -> Result<Vec<Dof>, AnalysisError> {
+    let all = free_dofs(model)?;
+    if model.structure.rigid.is_empty() {
+        return Ok(all);
+    }
+    let y = model.initial_state();
+    let filter = model.elements_filter();
+    model.set_element_filter(ElementFilter::NoExcitations);
+    let n = all.len();
+    let mut f0 = DVector::zeros(n);
+    forces(model, 0.0, &y, &all, &mut f0);
+    let rigid: Vec<usize> = (0..n).filter(|&k| matches!(all[k], Dof::Rigid { .. })).collect();
+    // a direction is held when moving the body along it changes some force (its column of the
+    // element stiffness, all DOFs' rows)
+    let k_rigid = jacobian_columns(model, 0.0, &y, &all, &rigid);
+    model.set_element_filter(filter);
+    let scale = k_rigid.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let force_scale = f0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let mut keep = vec![true; n];
+    let mut problems = Vec::new();
+    for (bi, b) in model.structure.rigid.iter().enumerate() {
+        let mine: Vec<usize> = (0..rigid.len())
+            .filter(|&c| matches!(all[rigid[c]], Dof::Rigid { body, .. } if body == bi))
+            .collect();
+        let mut free = Vec::new();
+        let mut loaded = Vec::new();
+        for &c in &mine {
+            let k = rigid[c];
+            let held = k_rigid.column(c).iter().any(|v| v.abs() > 1e-9 * scale);
+            if !held {
+                let Dof::Rigid { component, .. } = all[k] else { unreachable!() };
+                free.push(RIGID_DOF_NAMES[component]);
+                if f0[k].abs() > 1e-9 * force_scale + 1e-12 {
+                    loaded.push(format!(
+                        "{} ({:.3e} {})",
+                        RIGID_DOF_NAMES[component],
+                        f0[k],
+                        if component < 3 { "N" } else { "N m" }
+                    ));
+                }
+                keep[k] = false;
+            }
+        }
+        if free.len() == 6 {
+            problems.push(format!("`{}` has no support at all (free in {})", b.name, free.join(", ")));
+        } else if !loaded.is_empty() {
+            problems.push(format!(
+                "`{}` is loaded along directions nothing holds: {} (free in {})",
+                b.name,
+                loaded.join(", "),
+                free.join(", ")
+            ));
+        }
+    }
+    if !problems.is_empty() {
+        return Err(AnalysisError::Unsupported(format!(
+            "rigid bodies the analyses cannot hold: {}; connect them (a `spring_damper`, a bearing's outer ring) in those directions",
+            problems.join("; ")
+        )));
+    }
+    Ok(all.into_iter().zip(keep).filter_map(|(d, k)| k.then_some(d)).collect())
 }
 
 /// Finite-difference step for coordinate values around `v`.
@@ -102,30 +281,55 @@ fn step(v: f64) -> f64 {
     1e-8 * v.abs().max(1e-3)
 }
 
-/// Element forces on the free DOFs.
+/// Element forces on the free DOFs (generalised forces of node DOFs; force and torque about the
+/// centre of mass of rigid bodies).
 fn forces(model: &mut Model, t: f64, y: &[f64], dofs: &[Dof], out: &mut DVector<f64>) {
-    let f = model.element_forces(t, y);
+    let loads = model.element_loads(t, y);
     for (k, d) in dofs.iter().enumerate() {
-        out[k] = f[d.flex][d.node * NODE_DOFS + d.component];
+        out[k] = match *d {
+            Dof::Node { flex, node, component, .. } => loads.flex[flex][node * NODE_DOFS + component],
+            Dof::Rigid { body, component, .. } if component < 3 => loads.rigid[body].0[component],
+            Dof::Rigid { body, component, .. } => loads.rigid[body].1[component - 3],
+        };
     }
 }
 
-/// The bodies' internal (K, C_int) on the free DOFs.
+/// The bodies' internal (K, C_int) on the free DOFs (rigid bodies have none).
 fn internal(model: &mut Model, t: f64, dofs: &[Dof]) -> (DMatrix<f64>, DMatrix<f64>) {
     let mats: Vec<_> = (0..model.structure.flex.len()).map(|i| model.internal_matrices(t, i)).collect();
     (restrict(dofs, |f| &mats[f].0), restrict(dofs, |f| &mats[f].1))
 }
 
-/// A matrix on the free DOFs, from per-flexible-body matrices (bodies do not couple).
+/// A matrix on the free node DOFs, from per-flexible-body matrices (bodies do not couple; rigid
+/// bodies' rows and columns are zero).
 fn restrict<'a>(dofs: &[Dof], of_body: impl Fn(usize) -> &'a DMatrix<f64>) -> DMatrix<f64> {
     let n = dofs.len();
-    DMatrix::from_fn(n, n, |i, j| {
-        let (a, b) = (&dofs[i], &dofs[j]);
-        if a.flex != b.flex {
-            return 0.0;
+    DMatrix::from_fn(n, n, |i, j| match (dofs[i].node(), dofs[j].node()) {
+        (Some((fa, na, ca)), Some((fb, nb, cb))) if fa == fb => {
+            of_body(fa)[(na * NODE_DOFS + ca, nb * NODE_DOFS + cb)]
         }
-        of_body(a.flex)[(a.node * NODE_DOFS + a.component, b.node * NODE_DOFS + b.component)]
+        _ => 0.0,
     })
+}
+
+/// Columns `cols` (indices into `dofs`) of the element part of K_eff (−∂f_el/∂q), by central
+/// differences.
+fn jacobian_columns(model: &mut Model, t: f64, y: &[f64], dofs: &[Dof], cols: &[usize]) -> DMatrix<f64> {
+    let n = dofs.len();
+    let mut k = DMatrix::zeros(n, cols.len());
+    let mut yp = y.to_vec();
+    let (mut fp, mut fm) = (DVector::zeros(n), DVector::zeros(n));
+    for (c, &j) in cols.iter().enumerate() {
+        let v = dofs[j].read(y);
+        let h = step(v);
+        dofs[j].write(&mut yp, v + h);
+        forces(model, t, &yp, dofs, &mut fp);
+        dofs[j].write(&mut yp, v - h);
+        forces(model, t, &yp, dofs, &mut fm);
+        yp.copy_from_slice(y);
+        k.set_column(c, &((&fm - &fp) / (2.0 * h)));
+    }
+    k
 }
 
 /// The element part of K_eff (−∂f_el/∂q), and of C_eff (−∂f_el/∂q̇) when `rates`.
@@ -137,33 +341,52 @@ fn element_jacobians(
     rates: bool,
 ) -> (DMatrix<f64>, DMatrix<f64>) {
     let n = dofs.len();
-    let mut k = DMatrix::zeros(n, n);
+    let all: Vec<usize> = (0..n).collect();
+    let k = jacobian_columns(model, t, y, dofs, &all);
     let mut c = DMatrix::zeros(n, n);
-    let mut yp = y.to_vec();
-    let (mut fp, mut fm) = (DVector::zeros(n), DVector::zeros(n));
-    for (j, dof) in dofs.iter().enumerate() {
-        let columns: &mut [(usize, &mut DMatrix<f64>)] = if rates {
-            &mut [(dof.state, &mut k), (dof.state_rate, &mut c)]
-        } else {
-            &mut [(dof.state, &mut k)]
-        };
-        for (idx, target) in columns.iter_mut() {
-            let idx = *idx;
-            let h = step(y[idx]);
-            yp[idx] = y[idx] + h;
+    if rates {
+        let mut yp = y.to_vec();
+        let (mut fp, mut fm) = (DVector::zeros(n), DVector::zeros(n));
+        for (j, dof) in dofs.iter().enumerate() {
+            let v = dof.read_rate(y);
+            let h = step(v);
+            dof.write_rate(&mut yp, v + h);
             forces(model, t, &yp, dofs, &mut fp);
-            yp[idx] = y[idx] - h;
+            dof.write_rate(&mut yp, v - h);
             forces(model, t, &yp, dofs, &mut fm);
-            yp[idx] = y[idx];
-            target.set_column(j, &((&fm - &fp) / (2.0 * h)));
+            yp.copy_from_slice(y);
+            c.set_column(j, &((&fm - &fp) / (2.0 * h)));
         }
     }
     (k, c)
 }
 
-/// Mass matrix on the free DOFs.
-fn free_mass(model: &Model, dofs: &[Dof]) -> DMatrix<f64> {
-    restrict(dofs, |f| &model.structure.flex[f].mass)
+/// Mass matrix on the free DOFs: the flexible bodies' M, and for rigid bodies m on the
+/// translations and the inertia tensor in inertial axes (at orientation `y`) on the rotations.
+fn free_mass(model: &Model, dofs: &[Dof], y: &[f64]) -> DMatrix<f64> {
+    let s = &model.structure;
+    let mut m = restrict(dofs, |f| &s.flex[f].mass);
+    for (i, a) in dofs.iter().enumerate() {
+        for (j, b) in dofs.iter().enumerate() {
+            if let (
+                Dof::Rigid { body, component: ca, offset, .. },
+                Dof::Rigid { body: body_b, component: cb, .. },
+            ) = (a, b)
+                && body == body_b
+            {
+                let rb = &s.rigid[*body];
+                m[(i, j)] = match (*ca < 3, *cb < 3) {
+                    (true, true) if ca == cb => rb.mass,
+                    (false, false) => {
+                        let r = quat_from_slice(&y[offset + 3..offset + 7]).to_rotation_matrix();
+                        (r.matrix() * rb.inertia * r.matrix().transpose())[(ca - 3, cb - 3)]
+                    }
+                    _ => 0.0,
+                };
+            }
+        }
+    }
+    m
 }
 
 /// Names a free motion: the DOF where a null vector of the stiffness is largest.
@@ -182,13 +405,9 @@ fn describe_null_motion(k: &DMatrix<f64>, dofs: &[Dof], model: &Model) -> Option
     let row = vt.row(imin);
     let (j, _) =
         row.iter().enumerate().fold((0, 0.0f64), |a, (j, v)| if v.abs() > a.1 { (j, v.abs()) } else { a });
-    let d = &dofs[j];
-    let f = &model.structure.flex[d.flex];
     Some(format!(
-        "the stiffness is singular: the scene has a free rigid-body motion, largest in `{}.{}.{}`; add a support (or `fixed` DOFs) that holds it",
-        f.name,
-        f.nodes[d.node].name,
-        crate::body::flexible::NODE_DOF_NAMES[d.component]
+        "the stiffness is singular: the scene has a free rigid-body motion, largest in `{}`; add a support (or `fixed` DOFs) that holds it",
+        dofs[j].label(model)
     ))
 }
 
@@ -206,8 +425,8 @@ pub fn static_equilibrium(
     omega: f64,
     determined: bool,
 ) -> Result<Vec<f64>, AnalysisError> {
-    let dofs = free_dofs(model)?;
     model.set_constant_speed(omega);
+    let dofs = analysis_dofs(model)?;
     model.set_element_filter(ElementFilter::NoExcitations);
     let mut result = newton(model, &dofs, !determined);
     if determined && let Ok(y) = &result {
@@ -250,7 +469,7 @@ fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64
     let n = dofs.len();
     let mut y = model.initial_state();
     for d in dofs {
-        y[d.state_rate] = 0.0;
+        d.write_rate(&mut y, 0.0);
     }
     let (k_int, _) = internal(model, 0.0, dofs);
     let mut f_el = DVector::zeros(n);
@@ -259,7 +478,7 @@ fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64
                 f_el: &mut DVector<f64>|
      -> Result<(DVector<f64>, f64), AnalysisError> {
         forces(model, 0.0, y, dofs, f_el);
-        let q = DVector::from_fn(n, |i, _| y[dofs[i].state]);
+        let q = DVector::from_fn(n, |i, _| if dofs[i].node().is_some() { dofs[i].read(y) } else { 0.0 });
         let kq = &k_int * &q;
         let r = &*f_el - &kq;
         if r.iter().any(|v| !v.is_finite()) {
@@ -292,7 +511,7 @@ fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64
         let y_old = y.clone();
         loop {
             for (k, d) in dofs.iter().enumerate() {
-                y[d.state] = y_old[d.state] + step * dq[k];
+                d.write(&mut y, d.read(&y_old) + step * dq[k]);
             }
             let (r_new, tol_new) = eval(model, &y, &mut f_el)?;
             if r_new.norm() <= r0 || step < 1e-3 {
@@ -315,13 +534,13 @@ fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64
 /// Linearise at constant speed `omega` about the static equilibrium.
 pub fn linearize(model: &mut Model, omega: f64) -> Result<Linearization, AnalysisError> {
     let y = static_equilibrium(model, omega, false)?;
-    let dofs = free_dofs(model)?;
+    let dofs = analysis_dofs(model)?;
     model.set_element_filter(ElementFilter::NoExcitations);
     let (k_el, c_el) = element_jacobians(model, 0.0, &y, &dofs, true);
     model.set_element_filter(ElementFilter::All);
     let (k_int, c_int) = internal(model, 0.0, &dofs);
     let (stiffness, damping) = (k_int + k_el, c_int + c_el);
-    let mass = free_mass(model, &dofs);
+    let mass = free_mass(model, &dofs, &y);
     Ok(Linearization { speed: omega, dofs, state: y, mass, stiffness, damping })
 }
 

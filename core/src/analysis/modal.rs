@@ -15,7 +15,7 @@
 //! as degenerate pairs at zero speed can be). A mode whose translational motion is ≥ 90 %
 //! axial is "axial".
 
-use super::linear::{AnalysisError, Dof, Linearization, linearize};
+use super::linear::{AnalysisError, Linearization, linearize};
 use crate::math::{DMatrix, DVector};
 use crate::model::Model;
 use nalgebra::Complex;
@@ -190,8 +190,11 @@ pub fn modes_of(model: &Model, lin: &Linearization) -> Result<ModalResult, Analy
         let q_re = lt.solve_upper_triangular(&p_re).expect("triangular solve");
         let q_im = lt.solve_upper_triangular(&p_im).expect("triangular solve");
         let mut shape = vec![[Complex::new(0.0, 0.0); 5]; names.len()];
-        for (r, Dof { flex, node, component, .. }) in lin.dofs.iter().enumerate() {
-            shape[offsets[*flex] + node][*component] = Complex::new(q_re[r], q_im[r]);
+        // rigid bodies' motions take part in the mode but are not drawn along the shaft
+        for (r, dof) in lin.dofs.iter().enumerate() {
+            if let Some((flex, node, component)) = dof.node() {
+                shape[offsets[flex] + node][component] = Complex::new(q_re[r], q_im[r]);
+            }
         }
         // normalise: largest translation 1 and real
         let mut big = Complex::new(0.0, 0.0);

@@ -16,12 +16,34 @@ pub struct StaticResult {
     pub x: Vec<f64>,
     /// (u_x, u_y, u_z, θ_y, θ_z) per node (m, rad).
     pub displacement: Vec<[f64; 5]>,
+    /// Rigid bodies (housings, sleeves): their displacements from the scene's pose.
+    pub bodies: Vec<BodyDisplacement>,
+}
+
+/// A rigid body's static displacement.
+#[derive(Clone, Debug, Serialize)]
+pub struct BodyDisplacement {
+    /// Body name.
+    pub name: String,
+    /// Centre-of-mass displacement (u_x, u_y, u_z) (m) and small rotation (θ_x, θ_y, θ_z)
+    /// (rad, inertial axes) from the scene's pose.
+    pub displacement: [f64; 6],
 }
 
 /// Static deflection at `omega` (rad/s).
 pub fn static_deflection(model: &mut Model, omega: f64) -> Result<StaticResult, AnalysisError> {
     let y = static_equilibrium(model, omega, true)?;
     let _ = free_dofs(model)?;
+    let bodies = model
+        .rigid_poses(&y)
+        .into_iter()
+        .zip(&model.structure.rigid)
+        .map(|((name, p, q), b)| {
+            let u = p - b.position;
+            let phi = (q * b.orientation.inverse()).scaled_axis();
+            BodyDisplacement { name, displacement: [u.x, u.y, u.z, phi.x, phi.y, phi.z] }
+        })
+        .collect();
     let (nodes, x) = node_table(model);
     let mut displacement = Vec::new();
     for (fi, f) in model.structure.flex.iter().enumerate() {
@@ -31,15 +53,20 @@ pub fn static_deflection(model: &mut Model, omega: f64) -> Result<StaticResult, 
             displacement.push([y[b], y[b + 1], y[b + 2], y[b + 3], y[b + 4]]);
         }
     }
-    Ok(StaticResult { speed_rpm: omega * 30.0 / std::f64::consts::PI, nodes, x, displacement })
+    Ok(StaticResult { speed_rpm: omega * 30.0 / std::f64::consts::PI, nodes, x, displacement, bodies })
 }
 
 impl StaticResult {
-    /// CSV: node, x, and the five displacements.
+    /// CSV: node, x, and the five displacements (rigid bodies follow, their x empty and θ_x
+    /// left out).
     pub fn to_csv(&self) -> String {
         let mut s = String::from("node,x_m,u_x_m,u_y_m,u_z_m,theta_y_rad,theta_z_rad\n");
         for ((n, x), d) in self.nodes.iter().zip(&self.x).zip(&self.displacement) {
             s.push_str(&format!("{n},{x},{},{},{},{},{}\n", d[0], d[1], d[2], d[3], d[4]));
+        }
+        for b in &self.bodies {
+            let d = &b.displacement;
+            s.push_str(&format!("{},,{},{},{},{},{}\n", b.name, d[0], d[1], d[2], d[4], d[5]));
         }
         s
     }

@@ -69,7 +69,7 @@ pub fn unbalance_response(
         let find = |c: usize| {
             lin.dofs
                 .iter()
-                .position(|d| d.flex == flex && d.node == node_in_flex && d.component == c)
+                .position(|d| d.node() == Some((flex, node_in_flex, c)))
                 .map_or(Complex::new(0.0, 0.0), |k| x[k])
         };
         ys.push(find(1));

@@ -1,12 +1,19 @@
 //! Linear spring–damper between two bodies, nodes or ground, in up to six inertial
-//! directions (x, y, z translations; rx, ry, rz rotations). It is unstretched in the initial
-//! configuration; forces act at each body's reference point (centre of mass or node):
+//! directions (x, y, z translations; rx, ry, rz rotations), with an optional preload: the force
+//! and torque the spring exerts on `b` in the initial configuration (a spring mounted
+//! compressed or stretched; with zero stiffness, a constant force). Forces act at each body's
+//! reference point (centre of mass or node):
 //!
-//!   F_b = −K·(Δr − Δr₀) − C·(v_b − v_a),   F_a = −F_b,
-//!   τ_b = −K_r·φ − C_r·(ω_b − ω_a),          τ_a = −τ_b,
+//!   F_b = P − K·(Δr − Δr₀) − C·(v_b − v_a),   F_a = −F_b,
+//!   τ_b = P_r − K_r·φ − C_r·(ω_b − ω_a),      τ_a = −τ_b,
 //!
-//! where φ is the small rotation of b relative to a since the start (rigid bodies), or the
-//! difference of node tilts (nodes, attached bodies: their prescribed spin is not twisted).
+//! where Δr₀ is the offset of the ends in the scene's configuration and φ is the small rotation
+//! of b relative to a since then (rigid bodies), or the difference of node tilts (nodes,
+//! attached bodies: their prescribed spin is not twisted). A preload P along a direction of
+//! stiffness k is a spring whose free length differs from the mounted one by P/k: the free
+//! offset is Δr₀ + P/k. The reference is the scene's configuration even when a run starts the
+//! bodies elsewhere (a static-equilibrium start), so the spring keeps the deflection it has
+//! there.
 
 use super::{Context, Loads, Resolver};
 use super::{ForceElement, SignalSpec, unbound};
@@ -14,7 +21,7 @@ use crate::build_error::BuildError;
 use crate::kinematics::Kinematics;
 use crate::math::{Quat, Vec3};
 use crate::structure::{BodyRef, Structure};
-use crate::units::{AngularDamping, AngularStiffness, Damping, Stiffness};
+use crate::units::{AngularDamping, AngularStiffness, Damping, Force, Stiffness, Torque};
 use serde::{Deserialize, Serialize};
 
 /// Per-direction coefficients: translations of kind `T`, rotations of kind `R`. Missing
@@ -55,6 +62,7 @@ macro_rules! axes_values {
 }
 axes_values!(Stiffness, AngularStiffness);
 axes_values!(Damping, AngularDamping);
+axes_values!(Force, Torque);
 
 /// Linear spring–damper.
 #[derive(Debug, Serialize, Deserialize)]
@@ -73,6 +81,11 @@ pub struct SpringDamper {
     /// Damping per direction.
     #[serde(default)]
     pub damping: Axes6<Damping, AngularDamping>,
+    /// Preload per direction: the force (x, y, z) and torque (rx, ry, rz) the spring exerts on
+    /// `b` in the scene's configuration, e.g. `preload = { x = "300 N" }` for a spring mounted
+    /// compressed that pushes `b` towards +x (and `a` towards −x).
+    #[serde(default)]
+    pub preload: Axes6<Force, Torque>,
     #[serde(skip, default = "unbound")]
     bound: Option<Bound>,
     #[serde(skip)]
@@ -87,6 +100,8 @@ struct Bound {
     kr: Vec3,
     c: Vec3,
     cr: Vec3,
+    p: Vec3,
+    pr: Vec3,
     offset0: Vec3,
     qa0: Quat,
     qb0: Quat,
@@ -175,9 +190,13 @@ impl ForceElement for SpringDamper {
                 ));
             }
         }
+        let (p, pr) = self.preload.values();
+        if p.iter().chain(pr.iter()).any(|v| !v.is_finite()) {
+            return Err(BuildError::at("preload", "must be finite"));
+        }
         let (pa, qa0) = initial_pose(r.structure(), a);
         let (pb, qb0) = initial_pose(r.structure(), b);
-        self.bound = Some(Bound { a, b, k, kr, c, cr, offset0: pb - pa, qa0, qb0 });
+        self.bound = Some(Bound { a, b, k, kr, c, cr, p, pr, offset0: pb - pa, qa0, qb0 });
         Ok(())
     }
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
@@ -185,8 +204,8 @@ impl ForceElement for SpringDamper {
         let (d, phi, ka, kb) = self.deflection(ctx, &bd);
         let dv = kb.velocity - ka.velocity;
         let dw = damper_rate(bd.b, &kb, ctx) - damper_rate(bd.a, &ka, ctx);
-        let f = -bd.k.component_mul(&d) - bd.c.component_mul(&dv);
-        let tau = -bd.kr.component_mul(&phi) - bd.cr.component_mul(&dw);
+        let f = bd.p - bd.k.component_mul(&d) - bd.c.component_mul(&dv);
+        let tau = bd.pr - bd.kr.component_mul(&phi) - bd.cr.component_mul(&dw);
         self.last = (f, tau);
         loads.add(bd.b, f, tau);
         loads.add(bd.a, -f, -tau);
@@ -195,6 +214,8 @@ impl ForceElement for SpringDamper {
         let bd = self.bound.expect("bound");
         let (d, phi, _, _) = self.deflection(ctx, &bd);
         0.5 * (d.dot(&bd.k.component_mul(&d)) + phi.dot(&bd.kr.component_mul(&phi)))
+            - bd.p.dot(&d)
+            - bd.pr.dot(&phi)
     }
     fn signals(&self) -> Vec<SignalSpec> {
         ["x", "y", "z"]

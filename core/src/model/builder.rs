@@ -8,7 +8,7 @@ use crate::build_error::BuildError;
 use crate::element::{ForceElement, Loads, Resolver};
 use crate::joint::{AttachedBody, SpeedProfile, SpeedRef, Spin};
 use crate::kinematics::Kinematics;
-use crate::math::DVector;
+use crate::math::{DVector, Quat, Vec3};
 use crate::structure::{BodyRef, Structure};
 
 /// What a model is built for. Components whose fast internal dynamics a linearised analysis
@@ -32,6 +32,10 @@ pub struct ModelBuilder {
     /// equilibrium: `finish` starts the bodies there, and components may read them
     /// (a bearing places its balls for its ring's displacement).
     flex_hints: Vec<(String, Vec<f64>)>,
+    /// Poses (position, orientation) of rigid bodies (by name) known before the build: `finish`
+    /// starts the bodies there (after binding, so elements keep the scene's configuration as
+    /// their reference), and components may read them (a bearing whose outer ring is a sleeve).
+    rigid_hints: Vec<(String, Vec3, Quat)>,
     structure: Structure,
     elements: Vec<(Box<dyn ForceElement>, String)>,
     origin: String,
@@ -59,6 +63,18 @@ impl ModelBuilder {
     /// read it with [`ModelBuilder::flex_hint`].
     pub fn hint_flex(&mut self, name: &str, q: Vec<f64>) {
         self.flex_hints.push((name.to_string(), q));
+    }
+
+    /// Start rigid body `name` at `position` and `orientation`; components can read it with
+    /// [`ModelBuilder::rigid_hint`].
+    pub fn hint_rigid(&mut self, name: &str, position: Vec3, orientation: Quat) {
+        self.rigid_hints.push((name.to_string(), position, orientation));
+    }
+
+    /// The pose hint of rigid body `body` (an index of a body already added), if any.
+    pub fn rigid_hint(&self, body: usize) -> Option<(Vec3, Quat)> {
+        let name = &self.structure.rigid.get(body)?.name;
+        self.rigid_hints.iter().find(|(n, _, _)| n == name).map(|(_, p, q)| (*p, *q))
     }
 
     /// The displacement hint of flexible body `flex` (an index of a body already added), if any.
@@ -193,17 +209,6 @@ impl ModelBuilder {
     /// Bind elements, merge attachments, factor mass matrices, lay out the state.
     pub fn finish(mut self) -> Result<Model, BuildError> {
         let s = &mut self.structure;
-        for (name, q) in &self.flex_hints {
-            if let Some(f) = s.flex.iter_mut().find(|f| &f.name == name)
-                && q.len() == f.dofs()
-            {
-                for (i, &v) in q.iter().enumerate() {
-                    if !f.fixed[i] {
-                        f.q0[i] = v;
-                    }
-                }
-            }
-        }
         // Merge attached bodies into their host nodes.
         for a in s.attached.clone() {
             let f = &mut s.flex[a.flex];
@@ -238,6 +243,25 @@ impl ModelBuilder {
             seen.push((name.clone(), origin.clone()));
             element_names.push(name);
             elements.push(e);
+        }
+        // Hints last: the elements bound above took the scene's configuration as their reference
+        // (a spring is unstretched where the scene puts its ends, not where the hint starts them).
+        for (name, q) in &self.flex_hints {
+            if let Some(f) = s.flex.iter_mut().find(|f| &f.name == name)
+                && q.len() == f.dofs()
+            {
+                for (i, &v) in q.iter().enumerate() {
+                    if !f.fixed[i] {
+                        f.q0[i] = v;
+                    }
+                }
+            }
+        }
+        for (name, p, q) in &self.rigid_hints {
+            if let Some(b) = s.rigid.iter_mut().find(|b| &b.name == name) {
+                b.position = *p;
+                b.orientation = *q;
+            }
         }
         let element_signals = elements.iter().map(|e| e.signals()).collect();
         let s = self.structure;

@@ -67,6 +67,11 @@ impl Model {
         }
     }
 
+    /// Which elements the right-hand side evaluates now.
+    pub fn elements_filter(&self) -> ElementFilter {
+        self.elements_on
+    }
+
     /// Right-hand-side evaluations so far.
     pub fn evaluations(&self) -> u64 {
         self.evaluations
@@ -80,6 +85,20 @@ impl Model {
             .iter()
             .zip(&s.layout.flex_offset)
             .map(|(f, &o)| (f.name.clone(), y[o..o + f.dofs()].to_vec()))
+            .collect()
+    }
+
+    /// Each rigid body's name and its pose (position, orientation) in the state `y`: the hints
+    /// ([`super::ModelBuilder::hint_rigid`]) that start another build of the scene there.
+    pub fn rigid_poses(&self, y: &[f64]) -> Vec<(String, crate::math::Vec3, crate::math::Quat)> {
+        let s = &self.structure;
+        s.rigid
+            .iter()
+            .zip(&s.layout.rigid_offset)
+            .map(|(b, &o)| {
+                let k = RigidBody::kinematics(&y[o..o + RIGID_STATE_LEN]);
+                (b.name.clone(), k.position, k.orientation)
+            })
             .collect()
     }
 
@@ -224,6 +243,15 @@ impl Model {
         self.apply_elements(t, y);
         self.return_attached_loads();
         &self.ws.loads.flex
+    }
+
+    /// The force elements' loads alone at (t, y): on every rigid body (force, torque about its
+    /// centre of mass) and every flexible body (as [`Model::element_forces`]).
+    pub fn element_loads(&mut self, t: f64, y: &[f64]) -> &Loads {
+        self.prepare(t, y);
+        self.apply_elements(t, y);
+        self.return_attached_loads();
+        &self.ws.loads
     }
 
     /// The bodies' own linear terms at spin speeds `ws.spins` evaluated at time t: for flexible

@@ -562,6 +562,22 @@ impl LoadedScene {
         b.finish().map_err(|e| self.build_error(e))
     }
 
+    /// Build for `purpose`, starting every flexible and rigid body of `other` (another build of
+    /// this scene) that this build also has where `y` (a state of `other`) puts it: a run from
+    /// the static equilibrium of the analysis build. Rigid bodies only the other build has (or
+    /// only this one) are left alone.
+    pub fn build_at(&self, purpose: BuildPurpose, other: &Model, y: &[f64]) -> Result<Model, SceneError> {
+        let mut b = ModelBuilder::for_purpose(purpose);
+        for (name, q) in other.flex_displacements(y) {
+            b.hint_flex(&name, q);
+        }
+        for (name, p, q) in other.rigid_poses(y) {
+            b.hint_rigid(&name, p, q);
+        }
+        self.build_into(&mut b)?;
+        b.finish().map_err(|e| self.build_error(e))
+    }
+
     /// Expand this scene's components and elements into a builder (for callers that add more).
     pub fn build_into(&self, b: &mut ModelBuilder) -> Result<(), SceneError> {
         for (i, c) in self.scene.components.iter().enumerate() {

@@ -210,7 +210,7 @@ pub fn start(scene: &LoadedScene, mut model: Model) -> Result<(Model, Vec<f64>),
                     format!("cannot start from the static equilibrium (of the quasi-static model): {e}"),
                 )
             })?;
-            model = scene.build_for(BuildPurpose::Simulation, &quasi.flex_displacements(&y))?;
+            model = scene.build_at(BuildPurpose::Simulation, &quasi, &y)?;
             model.initial_state()
         }
         crate::scene::InitialState::StaticEquilibrium => {

@@ -24,6 +24,8 @@ pub mod component;
 mod component_made;
 pub mod dynamics;
 pub mod geometry;
+pub mod housing;
+pub mod preload;
 pub mod prepared;
 pub mod quasistatic;
 pub mod spring;

@@ -79,11 +79,44 @@ impl BallBearingComponent {
         };
         let w0 = b.structure().speeds[speed].at(0.0).speed;
         let op_speed = self.quasistatic.speed.map_or(w0, |s| s.value());
+        let outer_ring = self.outer_ring().map_err(super::build_error)?.unwrap_or_else(|| "ground".into());
+        let node_position = b.structure().flex[flex].nodes[node].position;
+        let (outer_ref, mut centre) = match b.structure().find(&outer_ring) {
+            Some(BodyRef::Ground) => (BodyRef::Ground, node_position),
+            Some(BodyRef::Rigid(i)) => (BodyRef::Rigid(i), b.structure().rigid[i].position),
+            _ => {
+                return Err(BuildError::at(
+                    "dynamics.outer_ring",
+                    format!("`{outer_ring}` is not `ground` or a rigid body defined before this bearing"),
+                ));
+            }
+        };
+        // A pose hint for a rigid outer ring (a sleeve at its static equilibrium): the balls sit
+        // in the ring where it starts, for the inner ring's displacement relative to it (the
+        // ring's small tilt is taken off the inner ring's; the balls are not turned with it).
+        let outer_hint = match outer_ref {
+            BodyRef::Rigid(i) => b.rigid_hint(i).map(|(p, q)| {
+                let body = &b.structure().rigid[i];
+                (p - body.position, (q * body.orientation.inverse()).scaled_axis())
+            }),
+            _ => None,
+        };
+        if let Some((du, _)) = outer_hint {
+            centre += du;
+        }
         // With a displacement hint for the node (a run from the static equilibrium) the balls
         // are placed for that ring displacement; otherwise at the `quasistatic` operating point.
         let hint = b.flex_hint(flex).map(|q| {
             let o = node * 5;
-            [q[o], q[o + 1], q[o + 2], q[o + 3], q[o + 4]]
+            let mut r = [q[o], q[o + 1], q[o + 2], q[o + 3], q[o + 4]];
+            if let Some((du, phi)) = outer_hint {
+                for k in 0..3 {
+                    r[k] -= du[k];
+                }
+                r[3] -= phi.y;
+                r[4] -= phi.z;
+            }
+            r
         });
         let op = match hint {
             Some(q) => Operating { speed: op_speed, dofs: q.map(RingDof::Displacement) },
@@ -100,18 +133,6 @@ impl BallBearingComponent {
         if dy.initial.place_ring && hint.is_none() {
             b.set_node_displacement(flex, node, &sol.ring_displacement);
         }
-        let outer_ring = dy.outer_ring.clone().unwrap_or_else(|| "ground".into());
-        let node_position = b.structure().flex[flex].nodes[node].position;
-        let (outer_ref, centre) = match b.structure().find(&outer_ring) {
-            Some(BodyRef::Ground) => (BodyRef::Ground, node_position),
-            Some(BodyRef::Rigid(i)) => (BodyRef::Rigid(i), b.structure().rigid[i].position),
-            _ => {
-                return Err(BuildError::at(
-                    "dynamics.outer_ring",
-                    format!("`{outer_ring}` is not `ground` or a rigid body defined before this bearing"),
-                ));
-            }
-        };
         // Balls at the Jones–Harris positions: outer groove centre (−s l_o sin α0, d_m/2 − l_o cos α0)
         // in the ball's load plane, plus (s X1, X2).
         let s = self.thrust_direction.sense();

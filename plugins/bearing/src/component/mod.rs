@@ -31,11 +31,14 @@ pub use scene::{SceneBearing, bearings_in};
 use crate::dynamics::equivalent::BallBearingQuasiStatic;
 use crate::dynamics::{DynamicsSpec, PreparedDynamics};
 use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, LubricantSpec};
+use crate::preload::PreloadKind;
 use crate::prepared::{Preload, PreparedBearing};
 use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating, RingDof};
+use crate::spring_element::Mounting;
 use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibrium};
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::model::{BuildError, BuildPurpose, Component, ModelBuilder};
+use raceway_core::units::Force;
 use raceway_tribology::hertz::HertzMethod;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -53,6 +56,20 @@ pub struct BallBearingComponent {
     /// Thrust direction carried: "+x" (default) or "-x".
     #[serde(default)]
     pub thrust_direction: ThrustDirection,
+    /// Body of the outer ring: `ground` (default) or a rigid body defined before the bearing (a
+    /// housing, a sliding sleeve) with its centre of mass at the bearing centre; every model
+    /// (spring, dynamic, the analysis equivalent) reads it. The dynamic bearing's
+    /// `dynamics.outer_ring` says the same (give one of the two).
+    #[serde(default)]
+    pub outer_ring: Option<String>,
+    /// Axial preload by force, for every model ([`crate::preload`]); not with
+    /// `spring.preload_shift`, `dynamics.preload` or `dynamics.preload_shift`.
+    #[serde(default)]
+    pub preload: Option<Force>,
+    /// How the preload is held: "position" (default: a fixed mounting shift, the force turned
+    /// into it at rest) or "spring" (a constant force: the outer ring floats axially).
+    #[serde(default)]
+    pub preload_kind: PreloadKind,
     /// Rolling geometry.
     pub geometry: GeometrySpec,
     /// Cage.
@@ -105,21 +122,67 @@ impl BallBearingComponent {
         JonesHarrisOptions { control: q.control, centrifugal: q.centrifugal, gyroscopic: q.gyroscopic }
     }
 
-    /// The preload as the scene gives it (a dynamic bearing's `dynamics.preload` or
-    /// `dynamics.preload_shift`; none otherwise).
+    /// The preload as the scene gives it: `preload`, or a dynamic bearing's `dynamics.preload`
+    /// or `dynamics.preload_shift` (a spring bearing's `spring.preload_shift` is read by its
+    /// element); none otherwise.
     fn preload(&self) -> Result<Preload, GeometryError> {
+        let err = |key: &str, message: &str| Err(GeometryError { key: key.into(), message: message.into() });
+        let others = [
+            ("spring.preload_shift", self.spring.preload_shift.is_some()),
+            ("dynamics.preload", self.dynamics.as_ref().is_some_and(|d| d.preload.is_some())),
+            ("dynamics.preload_shift", self.dynamics.as_ref().is_some_and(|d| d.preload_shift.is_some())),
+        ];
+        if let Some(p) = self.preload {
+            if let Some((k, _)) = others.iter().find(|(_, given)| *given) {
+                return err(k, "the bearing has a `preload` already: give the preload once");
+            }
+            if !(p.value().is_finite() && p.value() > 0.0) {
+                return err("preload", "must be a positive axial force");
+            }
+            return Ok(Preload::Force(p.value()));
+        }
         let Some(dy) = &self.dynamics else { return Ok(Preload::None) };
         match (dy.preload_shift, dy.preload) {
-            (Some(_), Some(_)) => Err(GeometryError {
-                key: "dynamics.preload".into(),
-                message:
-                    "give the preload either as a force (`preload`) or as a shift (`preload_shift`), not both"
-                        .into(),
-            }),
+            (Some(_), Some(_)) => err(
+                "dynamics.preload",
+                "give the preload either as a force (`preload`) or as a shift (`preload_shift`), not both",
+            ),
             (Some(s), None) => Ok(Preload::Shift(s.value())),
             (None, None) => Ok(Preload::None),
             (None, Some(f)) => Ok(Preload::Force(f.value())),
         }
+    }
+
+    /// The outer ring's body named by `outer_ring` or `dynamics.outer_ring` (None: ground).
+    pub fn outer_ring(&self) -> Result<Option<String>, GeometryError> {
+        let dy = self.dynamics.as_ref().and_then(|d| d.outer_ring.clone());
+        match (self.outer_ring.clone(), dy) {
+            (Some(_), Some(_)) => Err(GeometryError {
+                key: "dynamics.outer_ring".into(),
+                message: "the bearing has an `outer_ring` already: name the outer ring's body once".into(),
+            }),
+            (Some(o), None) | (None, Some(o)) => Ok((o != "ground").then_some(o)),
+            (None, None) => Ok(None),
+        }
+    }
+
+    /// Where the outer ring is and how the preload is held, for the ring-load models (spring,
+    /// analysis equivalent): a spring preload needs a preload force.
+    fn mounting(&self, prepared: &PreparedBearing) -> Result<Mounting, GeometryError> {
+        let outer_ring = self.outer_ring()?;
+        let preload = self.preload()?;
+        let shift = matches!(preload, Preload::Force(_)).then_some(prepared.preload_shift);
+        let float_target = match (self.preload_kind, preload) {
+            (PreloadKind::Position, _) => None,
+            (PreloadKind::Spring, Preload::Force(f)) => Some(-prepared.sense() * f),
+            (PreloadKind::Spring, _) => {
+                return Err(GeometryError {
+                    key: "preload_kind".into(),
+                    message: "a spring preload is a constant force: give it as `preload = \"300 N\"`".into(),
+                });
+            }
+        };
+        Ok(Mounting { outer_ring, shift, float_target })
     }
 
     /// The bearing prepared once: checked geometry, thrust direction, the preload resolved to
@@ -132,7 +195,12 @@ impl BallBearingComponent {
     /// [`Self::prepare`] with the geometry already checked.
     fn prepare_with(&self, geometry: BearingGeometry) -> Result<PreparedBearing, GeometryError> {
         let preload = self.preload()?;
-        PreparedBearing::new(geometry, self.thrust_direction, self.options(), preload)
+        PreparedBearing::new(geometry, self.thrust_direction, self.options(), preload).map_err(|mut e| {
+            if self.preload.is_some() && e.key == "dynamics.preload" {
+                e.key = "preload".into();
+            }
+            e
+        })
     }
 
     /// The Jones–Harris model of this bearing with the scene's options (and, for a dynamic
@@ -227,16 +295,33 @@ impl Component for BallBearingComponent {
         let Some(node) = &self.node else { return Ok(()) };
         let Some(dy) = &self.dynamics else {
             let bearing = Arc::new(self.prepare_with(geometry).map_err(build_error)?);
-            let spring = BallBearingSpring::new(self.name.clone(), node, self.spring, bearing, b)?;
+            let mounting = self.mounting(&bearing).map_err(build_error)?;
+            let spring = BallBearingSpring::new(self.name.clone(), node, self.spring, bearing, &mounting, b)?;
             b.add_element(Box::new(spring));
             return Ok(());
         };
-        let prepared = Arc::new(PreparedDynamics::new(self.prepare_with(geometry).map_err(build_error)?, dy));
+        let bearing = self.prepare_with(geometry).map_err(build_error)?;
+        let mounting = self.mounting(&bearing).map_err(build_error)?;
+        let prepared = Arc::new(PreparedDynamics::new(bearing, dy));
         if b.purpose() == BuildPurpose::Analysis {
             let (host, _) = self.add_inner_ring(b, node, dy)?;
-            let e = BallBearingQuasiStatic::new(self.name.clone(), host, b.structure(), prepared)?;
+            let e = BallBearingQuasiStatic::new(
+                self.name.clone(),
+                host,
+                b.structure(),
+                prepared,
+                mounting.outer_ring.as_deref(),
+                mounting.float_target,
+            )?;
             b.add_element(Box::new(e));
             return Ok(());
+        }
+        if mounting.float_target.is_some() {
+            return Err(BuildError::at(
+                "preload_kind",
+                "a dynamic bearing's outer ring cannot float massless: model the spring preload as a sleeve \
+                 (a rigid body named by `outer_ring`, on a `spring_damper` with a `preload`)",
+            ));
         }
         self.build_dynamic(b, node, prepared)
     }

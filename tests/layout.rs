@@ -1,0 +1,208 @@
+//! Real layouts (issue 15): rigid housings and sliding sleeves in the static and linearised
+//! analyses and the static-equilibrium start, spring preloads (a preloaded `spring_damper`, a
+//! bearing's `preload_kind = "spring"`), and the spindle scene.
+
+mod common;
+
+use raceway_bearing as _;
+
+use raceway_core::analysis::{Whirl, modal, static_deflection};
+use std::f64::consts::PI;
+
+const G: f64 = 9.80665;
+
+/// A short stiff shaft on two housings: node → housing by k1, housing → ground by k2 (z and x
+/// at n0; z at n2), each housing of mass `mh`.
+fn housings(k1: f64, k2: f64, mh: f64) -> String {
+    format!(
+        r#"
+[simulation]
+duration = "0.01 s"
+
+[[component]]
+type = "shaft"
+name = "rotor"
+material = "steel"
+segments = [{{ length = "200 mm", outer_diameter = "60 mm", elements = 2 }}]
+
+[[component]]
+type = "rigid_body"
+name = "left_housing"
+mass = "{mh} kg"
+inertia = ["1e-3 kg m^2", "1e-3 kg m^2", "1e-3 kg m^2"]
+
+[[component]]
+type = "rigid_body"
+name = "right_housing"
+mass = "{mh} kg"
+inertia = ["1e-3 kg m^2", "1e-3 kg m^2", "1e-3 kg m^2"]
+position = ["200 mm", "0 mm", "0 mm"]
+
+[[element]]
+type = "spring_damper"
+a = "left_housing"
+b = "rotor.n0"
+stiffness = {{ x = "{k1} N/m", y = "{k1} N/m", z = "{k1} N/m" }}
+
+[[element]]
+type = "spring_damper"
+a = "right_housing"
+b = "rotor.n2"
+stiffness = {{ y = "{k1} N/m", z = "{k1} N/m" }}
+
+[[element]]
+type = "spring_damper"
+a = "ground"
+b = "left_housing"
+stiffness = {{ x = "{k2} N/m", y = "{k2} N/m", z = "{k2} N/m", rx = "1e4 N m/rad", ry = "1e4 N m/rad", rz = "1e4 N m/rad" }}
+
+[[element]]
+type = "spring_damper"
+a = "ground"
+b = "right_housing"
+stiffness = {{ x = "{k2} N/m", y = "{k2} N/m", z = "{k2} N/m", rx = "1e4 N m/rad", ry = "1e4 N m/rad", rz = "1e4 N m/rad" }}
+"#
+    )
+}
+
+fn shaft_mass() -> f64 {
+    7800.0 * PI * 0.03 * 0.03 * 0.2
+}
+
+#[test]
+fn housings_on_springs_sag_in_series_under_gravity() {
+    let (k1, k2, mh) = (2e6, 5e5, 1.2);
+    let text = housings(k1, k2, mh) + "\n[[element]]\ntype = \"gravity\"\n";
+    let mut model = common::load(&text).build_for_analysis().unwrap();
+    let r = static_deflection(&mut model, 0.0).unwrap();
+    // symmetric and statically determinate: each end carries half the shaft, each housing that
+    // plus its own weight
+    let m = shaft_mass();
+    let housing = -(0.5 * m + mh) * G / k2;
+    let end = housing - 0.5 * m * G / k1;
+    for (i, want) in [(0, end), (2, end)] {
+        let got = r.displacement[i][2];
+        assert!((got - want).abs() < 1e-6 * want.abs(), "node {i}: {got} vs {want}");
+    }
+    assert_eq!(r.bodies.len(), 2);
+    for b in &r.bodies {
+        assert!(
+            (b.displacement[2] - housing).abs() < 1e-6 * housing.abs(),
+            "{}: {:?}",
+            b.name,
+            b.displacement
+        );
+    }
+}
+
+#[test]
+fn an_axial_two_mass_chain_has_its_two_frequencies() {
+    // axially: shaft mass M on k1 to the left housing (mass mh) on k2 to ground (the right
+    // housing holds nothing axially). The shaft is rigid axially to 1e-4 (EA/L = 1.2e9 N/m).
+    let (k1, k2, mh) = (2e5, 5e5, 1.2);
+    let mut model = common::load(&housings(k1, k2, mh)).build_for_analysis().unwrap();
+    let r = modal(&mut model, 0.0).unwrap();
+    let m = shaft_mass();
+    // det [[k1 − M w², −k1], [−k1, k1 + k2 − mh w²]] = 0
+    let (a, b, c) = (m * mh, -(m * (k1 + k2) + mh * k1), k1 * k2);
+    let disc = (b * b - 4.0 * a * c).sqrt();
+    let w = [((-b - disc) / (2.0 * a)).sqrt(), ((-b + disc) / (2.0 * a)).sqrt()];
+    let axial: Vec<f64> =
+        r.modes.iter().filter(|m| m.whirl == Whirl::Axial).map(|m| m.frequency_hz).collect();
+    for (k, wk) in w.iter().enumerate() {
+        let want = wk / (2.0 * PI);
+        assert!(
+            axial.iter().any(|f| (f - want).abs() < 2e-4 * want),
+            "axial mode {k} at {want} Hz not among {axial:?}"
+        );
+    }
+}
+
+#[test]
+fn a_body_with_no_support_is_refused_naming_its_free_directions() {
+    let text = housings(2e6, 5e5, 1.2)
+        + r#"
+[[component]]
+type = "rigid_body"
+name = "loose"
+mass = "1 kg"
+inertia = ["1e-3 kg m^2", "1e-3 kg m^2", "1e-3 kg m^2"]
+"#;
+    let mut model = common::load(&text).build_for_analysis().unwrap();
+    let err = modal(&mut model, 0.0).unwrap_err().to_string();
+    assert!(err.contains("`loose` has no support at all"), "{err}");
+    assert!(err.contains("u_x, u_y, u_z, theta_x, theta_y, theta_z"), "{err}");
+    // held only axially, and pulled down by gravity: the loaded free direction is named
+    let text = text
+        + r#"
+[[element]]
+type = "spring_damper"
+a = "ground"
+b = "loose"
+stiffness = { x = "1e5 N/m" }
+
+[[element]]
+type = "gravity"
+"#;
+    let mut model = common::load(&text).build_for_analysis().unwrap();
+    let err = static_deflection(&mut model, 0.0).unwrap_err().to_string();
+    assert!(err.contains("`loose` is loaded along directions nothing holds: u_z"), "{err}");
+}
+
+#[test]
+fn a_preloaded_spring_moves_its_body_by_preload_over_stiffness() {
+    let text = housings(2e6, 5e5, 1.2)
+        + r#"
+[[element]]
+type = "spring_damper"
+a = "ground"
+b = "rotor.n0"
+stiffness = { x = "1e6 N/m" }
+preload = { x = "-300 N" }
+"#;
+    let mut model = common::load(&text).build_for_analysis().unwrap();
+    let r = static_deflection(&mut model, 0.0).unwrap();
+    // the shaft is pushed −x by 300 N against k1 (shaft → left housing), k2 (housing → ground)
+    // and the 1e6 N/m spring itself
+    let k_series = 1.0 / (1.0 / 2e6 + 1.0 / 5e5);
+    let want = -300.0 / (k_series + 1e6);
+    let got = r.displacement[0][0];
+    assert!((got - want).abs() < 1e-6 * want.abs(), "{got} vs {want}");
+}
+
+/// The named element's signals at state `y`.
+fn signals(model: &mut raceway_core::model::Model, y: &[f64], name: &str) -> Vec<f64> {
+    let i = model.element_names.iter().position(|n| n == name).unwrap_or_else(|| panic!("no element {name}"));
+    model.element_loads(0.0, y);
+    let mut out = vec![0.0; model.element_signals[i].len()];
+    model.elements[i].write_signals(&mut out);
+    out
+}
+
+fn spindle() -> raceway_core::scene::LoadedScene {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap();
+    common::load(&text)
+}
+
+#[test]
+fn the_spindle_sleeve_holds_its_spring_preload_in_the_static_solution() {
+    let scene = spindle();
+    let mut model = scene.build_for_analysis().unwrap();
+    let y = raceway_core::analysis::static_equilibrium(&mut model, 0.0, true).unwrap();
+    let rear = signals(&mut model, &y, "rear");
+    let spring = signals(&mut model, &y, "sleeve_spring");
+    let (a, b) = (signals(&mut model, &y, "front_a"), signals(&mut model, &y, "front_b"));
+    eprintln!("rear {rear:?}\nspring {spring:?}\nfront_a {a:?}\nfront_b {b:?}");
+    // the sleeve is in equilibrium between its spring and the rear bearing's outer ring
+    assert!(
+        (spring[0] - rear[0]).abs() < 1e-6 * 300.0,
+        "sleeve: spring {} vs bearing on shaft {}",
+        spring[0],
+        rear[0]
+    );
+    // the spring (1e5 N/m) moves by micrometres: the rear preload stays 300 N within 1 %
+    assert!((rear[0] + 300.0).abs() < 3.0, "rear axial {}", rear[0]);
+    // no external axial load: the three bearings' axial forces on the shaft cancel
+    assert!((rear[0] + a[0] + b[0]).abs() < 1e-6 * 300.0, "{} {} {}", rear[0], a[0], b[0]);
+}
