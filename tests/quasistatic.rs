@@ -119,7 +119,10 @@ fn quasistatic_table_and_errors() {
     assert!(err.contains("no bearing named `nope`") && err.contains("`left`"), "{err}");
     let out = raceway().args(["quasistatic", &scene("rotor-table2-rigid.toml")]).output().unwrap();
     assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("no `angular_contact_ball_bearing`"));
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("no component of the scene has a quasi-static operating point")
+    );
 }
 
 fn left_scene_text() -> String {

@@ -3,6 +3,7 @@
 //! implementing this trait with `#[typetag::serde(name = "...")]`.
 
 use super::ModelBuilder;
+use super::operating::{OperatingReport, OperatingRequest};
 use crate::build_error::BuildError;
 use std::fmt::Debug;
 
@@ -11,4 +12,18 @@ use std::fmt::Debug;
 pub trait Component: Send + Sync + Debug {
     /// Add this component's bodies, joints and elements to the builder.
     fn build(&self, builder: &mut ModelBuilder) -> Result<(), BuildError>;
+
+    /// The component's name in the scene, if it has one (what the front end selects by).
+    fn name(&self) -> Option<&str> {
+        None
+    }
+
+    /// The component's quasi-static operating point (`raceway quasistatic`), or `None` if it
+    /// has none (a shaft, a body). An error's key is relative to the component's table.
+    fn operating_point(
+        &self,
+        _request: &OperatingRequest<'_>,
+    ) -> Option<Result<OperatingReport, BuildError>> {
+        None
+    }
 }

@@ -12,12 +12,14 @@ mod channel;
 mod compiled;
 mod component;
 mod energy;
+mod operating;
 
 pub use builder::{BuildPurpose, ModelBuilder};
 pub use channel::{Channel, ChannelSource};
 pub use compiled::{ElementFilter, Model};
 pub use component::Component;
 pub use energy::Energy;
+pub use operating::{OperatingReport, OperatingRequest};
 
 pub use crate::build_error::BuildError;
 pub use crate::element::{Context, Loads, Resolver};

@@ -13,6 +13,7 @@
 
 mod bytes;
 mod messages;
+mod operating;
 mod overrides;
 mod source;
 

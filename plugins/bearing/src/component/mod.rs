@@ -21,6 +21,7 @@
 
 mod dynamic;
 mod operating;
+mod report;
 mod scene;
 
 pub use crate::spring_element::{BallBearingSpring, SpringOptions};
@@ -35,7 +36,9 @@ use crate::prepared::{Preload, PreparedBearing};
 use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating, RingDof};
 use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibrium};
 use raceway_core::fem::material::MaterialSpec;
-use raceway_core::model::{BuildError, BuildPurpose, Component, ModelBuilder};
+use raceway_core::model::{
+    BuildError, BuildPurpose, Component, ModelBuilder, OperatingReport, OperatingRequest,
+};
 use raceway_tribology::hertz::HertzMethod;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -239,5 +242,38 @@ impl Component for BallBearingComponent {
             return Ok(());
         }
         self.build_dynamic(b, node, prepared)
+    }
+
+    fn name(&self) -> Option<&str> {
+        Some(&self.name)
+    }
+
+    fn operating_point(&self, request: &OperatingRequest<'_>) -> Option<Result<OperatingReport, BuildError>> {
+        Some(self.operating_report(request))
+    }
+}
+
+impl BallBearingComponent {
+    /// The Jones–Harris solution at the request's speed (or, with `traction`, the traction
+    /// equilibrium), as JSON and as a table ([`report`]).
+    fn operating_report(&self, request: &OperatingRequest<'_>) -> Result<OperatingReport, BuildError> {
+        let speed = request.speed_for(self.quasistatic.speed.map(|s| s.value()), self.node.as_deref());
+        let name = self.name.clone();
+        if request.traction {
+            let t = self.traction_equilibrium(speed).map_err(build_error)?;
+            return Ok(OperatingReport {
+                json: report::traction_json(&name, &t),
+                text: report::traction_text(&name, &t),
+                name,
+            });
+        }
+        let jh = self.jones_harris().map_err(build_error)?;
+        let op = self.operating(speed).map_err(build_error)?;
+        let s = jh.solve(&op).map_err(|e| BuildError::at("", format!("bearing `{name}`: {e}")))?;
+        Ok(OperatingReport {
+            json: report::bearing_json(&name, &s),
+            text: report::table_text(&name, &s),
+            name,
+        })
     }
 }

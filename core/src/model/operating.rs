@@ -1,0 +1,38 @@
+//! The quasi-static operating point a component reports to the front end (`raceway
+//! quasistatic`, the Python package): the front end asks every component through
+//! [`super::Component::operating_point`] and prints what comes back, so it names no bearing
+//! type and no result key. A plugin documents its own JSON keys.
+
+use serde_json::Value;
+
+/// What the front end asks for.
+pub struct OperatingRequest<'a> {
+    /// Inner-ring (shaft) speed in rad/s given on the command line; it overrides the
+    /// component's own operating speed.
+    pub speed: Option<f64>,
+    /// The traction-law variant (`--traction`): friction from the scene's traction law instead
+    /// of a raceway-control hypothesis, where the component has one.
+    pub traction: bool,
+    /// The speed (rad/s) at t = 0 of a spinning node named as in the scene (`rotor.n3`), or
+    /// `None` for a node that does not spin or does not exist. Asking may build the model.
+    pub node_speed: &'a dyn Fn(&str) -> Option<f64>,
+}
+
+impl OperatingRequest<'_> {
+    /// The speed to use: the request's, else the component's own, else its node's, else 0.
+    pub fn speed_for(&self, own: Option<f64>, node: Option<&str>) -> f64 {
+        self.speed.or(own).or_else(|| node.and_then(|n| (self.node_speed)(n))).unwrap_or(0.0)
+    }
+}
+
+/// A component's answer: a JSON object for `--json` (its keys are the plugin's, `name` among
+/// them) and the readable text the command prints without `--json`.
+#[derive(Clone, Debug)]
+pub struct OperatingReport {
+    /// The component's name (what `--bearing NAME` selects).
+    pub name: String,
+    /// The `--json` object.
+    pub json: Value,
+    /// The readable table, lines ending in `\n`.
+    pub text: String,
+}

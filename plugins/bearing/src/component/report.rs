@@ -1,0 +1,174 @@
+//! What the `angular_contact_ball_bearing` component reports as its quasi-static operating point
+//! (`Component::operating_point`, printed by `raceway quasistatic`), as JSON and as a table:
+//!
+//! Jones–Harris (the default): {"name", "ring_displacement": {"axial_m", "radial_y_m",
+//! "radial_z_m", "tilt_y_rad", "tilt_z_rad"}, "stiffness": 5×5, "cage_speed_rad_s", "balls":
+//! [{"azimuth_deg", "load_inner_n", "load_outer_n", "contact_angle_inner_deg",
+//! "contact_angle_outer_deg", "orbital_speed_rad_s", "spin_speed_rad_s",
+//! "film_central_inner_m"}]}. `film_central_inner_m` is the Hamrock–Dowson central film (notes
+//! §4.1) at the inner contact, null for an unloaded ball.
+//!
+//! With `--traction`, a dynamic bearing under a pure axial load is solved instead without a
+//! raceway-control hypothesis, its friction from the scene's traction law
+//! ([`crate::traction_equilibrium`]): {"name", "shaft_speed_rad_s", "axial_load_n",
+//! "ring_axial_displacement_m", "orbital_speed_rad_s", "ball_angular_velocity_rad_s": [axial,
+//! radial, tangential], "pitch_angle_deg", "gyroscopic_moment_n_m", "inner_share", "inner": {...},
+//! "outer": {...}} with per contact "load_n", "contact_angle_deg", "traction_n" and "moment_n_m"
+//! (axial, radial, tangential components on the ball). β and M_g have Jones–Harris' signs; the
+//! pitch and the share are null at rest.
+
+use crate::QuasiStaticSolution;
+use crate::traction_equilibrium::{TractionContact, TractionEquilibrium};
+use serde_json::{Value, json};
+
+/// `writeln!` into a `String` (which cannot fail).
+macro_rules! put {
+    ($out:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($out, $($arg)*);
+    }};
+}
+
+pub(super) fn bearing_json(name: &str, s: &QuasiStaticSolution) -> Value {
+    let q = s.ring_displacement;
+    json!({
+        "name": name,
+        "ring_displacement": {
+            "axial_m": q[0], "radial_y_m": q[1], "radial_z_m": q[2], "tilt_y_rad": q[3], "tilt_z_rad": q[4]
+        },
+        "stiffness": s.stiffness.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+        "cage_speed_rad_s": s.cage_speed,
+        "balls": s.balls.iter().map(|b| json!({
+            "azimuth_deg": b.azimuth.to_degrees(),
+            "load_inner_n": b.load_inner,
+            "load_outer_n": b.load_outer,
+            "contact_angle_inner_deg": b.contact_angle_inner.to_degrees(),
+            "contact_angle_outer_deg": b.contact_angle_outer.to_degrees(),
+            "orbital_speed_rad_s": b.orbital_speed,
+            "spin_speed_rad_s": b.spin_speed,
+            "film_central_inner_m": b.film_central_inner,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+pub(super) fn table_text(name: &str, s: &QuasiStaticSolution) -> String {
+    let mut out = String::new();
+    let q = s.ring_displacement;
+    put!(
+        out,
+        "bearing {name} at {:.1} rpm: cage {:.3} rad/s ({:.3} Hz)",
+        s.shaft_speed * 30.0 / std::f64::consts::PI,
+        s.cage_speed,
+        s.cage_speed / (2.0 * std::f64::consts::PI)
+    );
+    put!(
+        out,
+        "  ring displacement: axial {:.4} µm, radial y {:.4} µm, z {:.4} µm, tilt y {:.4e} rad, z {:.4e} rad",
+        q[0] * 1e6,
+        q[1] * 1e6,
+        q[2] * 1e6,
+        q[3],
+        q[4]
+    );
+    put!(
+        out,
+        "  {:>8} {:>10} {:>10} {:>9} {:>9} {:>12} {:>12} {:>9} {:>9}",
+        "ψ (deg)",
+        "Q_i (N)",
+        "Q_o (N)",
+        "α_i (°)",
+        "α_o (°)",
+        "ω_m (rad/s)",
+        "ω_B (rad/s)",
+        "p_i (GPa)",
+        "control"
+    );
+    for b in &s.balls {
+        put!(
+            out,
+            "  {:>8.2} {:>10.3} {:>10.3} {:>9.3} {:>9.3} {:>12.3} {:>12.3} {:>9.3} {:>9}",
+            b.azimuth.to_degrees(),
+            b.load_inner,
+            b.load_outer,
+            b.contact_angle_inner.to_degrees(),
+            b.contact_angle_outer.to_degrees(),
+            b.orbital_speed,
+            b.spin_speed,
+            b.peak_pressure_inner * 1e-9,
+            if b.outer_control { "outer" } else { "inner" }
+        );
+    }
+    put!(out, "  stiffness (N/m, N/rad, N m/rad; order u_x, u_y, u_z, θ_y, θ_z):");
+    for r in &s.stiffness {
+        put!(out, "    {}", r.iter().map(|v| format!("{v:>12.4e}")).collect::<Vec<_>>().join(" "));
+    }
+    out
+}
+
+fn contact_json(c: &TractionContact) -> Value {
+    json!({
+        "load_n": c.load,
+        "contact_angle_deg": c.contact_angle.to_degrees(),
+        "traction_n": c.traction,
+        "moment_n_m": c.moment,
+    })
+}
+
+pub(super) fn traction_json(name: &str, t: &TractionEquilibrium) -> Value {
+    json!({
+        "name": name,
+        "shaft_speed_rad_s": t.shaft_speed,
+        "axial_load_n": t.axial_load,
+        "ring_axial_displacement_m": t.ring_displacement,
+        "orbital_speed_rad_s": t.orbital_speed,
+        "ball_angular_velocity_rad_s": t.ball_angular_velocity,
+        "pitch_angle_deg": t.pitch_angle.map(f64::to_degrees),
+        "gyroscopic_moment_n_m": t.gyroscopic_moment,
+        "inner_share": t.inner_share,
+        "inner": contact_json(&t.inner),
+        "outer": contact_json(&t.outer),
+    })
+}
+
+pub(super) fn traction_text(name: &str, t: &TractionEquilibrium) -> String {
+    let mut out = String::new();
+    put!(
+        out,
+        "bearing {name} at {:.1} rpm, {:.1} N axial, friction from the traction law (no raceway control):",
+        t.shaft_speed * 30.0 / std::f64::consts::PI,
+        t.axial_load
+    );
+    let pitch =
+        t.pitch_angle.map_or("none (the ball does not spin)".into(), |b| format!("{:.3}°", b.to_degrees()));
+    put!(
+        out,
+        "  cage {:.3} rad/s; ring axial displacement {:.4} µm; ball Ω (axial, radial, tangential) {:.2}, {:.2}, {:.2} rad/s, spin-axis pitch β {pitch}",
+        t.orbital_speed,
+        t.ring_displacement * 1e6,
+        t.ball_angular_velocity[0],
+        t.ball_angular_velocity[1],
+        t.ball_angular_velocity[2],
+    );
+    match t.inner_share {
+        Some(share) => put!(
+            out,
+            "  gyroscopic moment M_g {:.4e} N m, reacted {:.1} % at the inner contact and {:.1} % at the outer",
+            t.gyroscopic_moment,
+            100.0 * share,
+            100.0 * (1.0 - share)
+        ),
+        None => put!(out, "  no gyroscopic moment (at rest)"),
+    }
+    for (race, c) in [("inner", &t.inner), ("outer", &t.outer)] {
+        put!(
+            out,
+            "  {race}: Q {:.3} N, α {:.4}°, traction (axial, radial, tangential) {:.4}, {:.4}, {:.4} N",
+            c.load,
+            c.contact_angle.to_degrees(),
+            c.traction[0],
+            c.traction[1],
+            c.traction[2]
+        );
+    }
+    out
+}
