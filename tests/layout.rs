@@ -192,8 +192,8 @@ fn the_spindle_sleeve_holds_its_spring_preload_in_the_static_solution() {
     let y = raceway_core::analysis::static_equilibrium(&mut model, 0.0, true).unwrap();
     let rear = signals(&mut model, &y, "rear");
     let spring = signals(&mut model, &y, "sleeve_spring");
-    let (a, b) = (signals(&mut model, &y, "front_a"), signals(&mut model, &y, "front_b"));
-    eprintln!("rear {rear:?}\nspring {spring:?}\nfront_a {a:?}\nfront_b {b:?}");
+    let (a, b) = (signals(&mut model, &y, "front_1"), signals(&mut model, &y, "front_2"));
+    eprintln!("rear {rear:?}\nspring {spring:?}\nfront_1 {a:?}\nfront_2 {b:?}");
     // the sleeve is in equilibrium between its spring and the rear bearing's outer ring
     assert!(
         (spring[0] - rear[0]).abs() < 1e-6 * 300.0,
@@ -205,4 +205,88 @@ fn the_spindle_sleeve_holds_its_spring_preload_in_the_static_solution() {
     assert!((rear[0] + 300.0).abs() < 3.0, "rear axial {}", rear[0]);
     // no external axial load: the three bearings' axial forces on the shaft cancel
     assert!((rear[0] + a[0] + b[0]).abs() < 1e-6 * 300.0, "{} {} {}", rear[0], a[0], b[0]);
+}
+
+fn table2_spring(sets: &[&str]) -> raceway_core::scene::LoadedScene {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/paper-table2-spring-preload.toml"))
+            .unwrap();
+    common::load_with(&text, sets)
+}
+
+/// Axial stiffness −∂F_x/∂u_x of bearing element `name` on node `node` of the rotor at `y`.
+fn axial_stiffness(model: &mut raceway_core::model::Model, y: &[f64], name: &str, node: usize) -> f64 {
+    let i = model.structure.layout.flex_offset[0] + node * 5;
+    let h = 1e-8;
+    let mut yp = y.to_vec();
+    yp[i] += h;
+    let fp = signals(model, &yp, name)[0];
+    yp[i] -= 2.0 * h;
+    let fm = signals(model, &yp, name)[0];
+    -(fp - fm) / (2.0 * h)
+}
+
+#[test]
+fn a_spring_preload_keeps_its_load_and_takes_its_axial_stiffness_out() {
+    let w = 10000.0 * PI / 30.0;
+    let axial_frequency = |kind: &str| {
+        let scene = table2_spring(&[&format!("left.preload_kind=\"{kind}\"")]);
+        let mut model = scene.build_for_analysis().unwrap();
+        let y = raceway_core::analysis::static_equilibrium(&mut model, w, true).unwrap();
+        let left = signals(&mut model, &y, "left")[0];
+        let right = signals(&mut model, &y, "right")[0];
+        let (kl, kr) = (axial_stiffness(&mut model, &y, "left", 1), axial_stiffness(&mut model, &y, "right", 9));
+        let r = modal(&mut model, w).unwrap();
+        let f = r.modes.iter().find(|m| m.whirl == Whirl::Axial).unwrap().frequency_hz;
+        eprintln!("{kind}: left {left:.3} N, right {right:.3} N, k_l {kl:.4e}, k_r {kr:.4e} N/m, axial mode {f:.2} Hz");
+        (left, right, kl, kr, f)
+    };
+    let (l_s, r_s, kl_s, kr_s, f_s) = axial_frequency("spring");
+    let (l_p, _, kl_p, kr_p, f_p) = axial_frequency("position");
+    // the spring holds the left bearing's axial load at the preload at 10000 rpm and 5000 N radial
+    assert!((l_s - 1180.0).abs() < 1e-6 * 1180.0, "left under spring preload: {l_s} N");
+    assert!((l_s + r_s).abs() < 1e-3, "axial balance: {l_s} + {r_s}");
+    // and takes no axial stiffness: the left bearing's is zero, so the axial mode falls
+    assert!(kl_s.abs() < 1e-6 * kr_s, "floating left bearing's axial stiffness {kl_s}");
+    // the position preload grows with speed
+    assert!(l_p > 1180.0 * 1.01, "position preload at 10000 rpm: {l_p}");
+    // the axial mode falls (regression values; the position one is VALIDATION's Fig. 15c
+    // 441.6 Hz). A one-DOF estimate sqrt(k/M) with each bearing's own −∂F_x/∂u_x says
+    // f_spring/f_position = sqrt(k_r'/(k_l + k_r)) = 0.576 where the modal analysis gives 0.434:
+    // under the 5000 N radial load the axial motion couples with the radial and tilt ones
+    // through the contact angles, and the shaft's axial compliance counts (VALIDATION.md)
+    eprintln!("f_spring/f_position {:.4}, one-DOF sqrt(k_r'/(k_l + k_r)) {:.4}", f_s / f_p, (kr_s / (kl_p + kr_p)).sqrt());
+    assert!((f_p - 441.64).abs() < 0.05, "position: {f_p} Hz");
+    assert!((f_s - 191.65).abs() < 0.05, "spring: {f_s} Hz");
+}
+
+#[test]
+fn a_tandem_front_set_with_a_preload_is_a_clear_error() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap();
+    let scene = common::load_with(&text, &["front.arrangement=\"DT\""]);
+    let err = scene.build_for_analysis().unwrap_err().to_string();
+    assert!(err.contains("tandem set (DT) carries thrust towards +x only"), "{err}");
+    assert!(err.contains("`front_1`, `front_2`"), "{err}");
+}
+
+#[test]
+fn a_run_of_the_spindle_starts_in_equilibrium_and_the_sleeve_keeps_its_preload() {
+    let scene = common::load_with(
+        &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap(),
+        &["simulation.duration=\"4 ms\""],
+    );
+    let (model, y0) = raceway_core::sim::start(&scene, scene.build().unwrap()).unwrap();
+    let mut m0 = model;
+    let start = signals(&mut m0, &y0, "rear")[0];
+    assert!((start + 298.0).abs() < 1.0, "the run starts with the static rear load: {start}");
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (_, _, stats) = common::integrate_model(&scene, m0, 1e-4, |_, y, model| {
+        let f = signals(model, y, "rear")[0];
+        lo = lo.min(f);
+        hi = hi.max(f);
+    });
+    eprintln!("rear axial over the run: {lo:.4} … {hi:.4} N (start {start:.4}); {stats:?}");
+    for v in [lo, hi] {
+        assert!((v / start - 1.0).abs() < 0.01, "rear axial {v} N against {start} N at the start");
+    }
 }

@@ -230,6 +230,20 @@ pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &
                 d[2] * 1e6
             );
         }
+        for b in &r.bodies {
+            let d = &b.displacement;
+            println!("{:>12}  {:>10}  {:>12.4}  {:>12.4}  {:>12.4}", b.name, "body", d[0] * 1e6, d[1] * 1e6, d[2] * 1e6);
+        }
+        if !r.bearings.is_empty() {
+            println!("\n{:>12}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}", "on shaft", "F_x (N)", "F_y (N)", "F_z (N)", "M_y (N m)", "M_z (N m)");
+            for b in &r.bearings {
+                let (f, m) = (b.force_n, b.moment_n_m);
+                println!(
+                    "{:>12}  {:>10.2}  {:>10.2}  {:>10.2}  {:>10.3}  {:>10.3}",
+                    b.name, f[0], f[1], f[2], m[0], m[1]
+                );
+            }
+        }
     }
     if let Some(dir) = out {
         out_dir(dir)?;

@@ -18,6 +18,47 @@ pub struct StaticResult {
     pub displacement: Vec<[f64; 5]>,
     /// Rigid bodies (housings, sleeves): their displacements from the scene's pose.
     pub bodies: Vec<BodyDisplacement>,
+    /// Bearing-like elements (those publishing a node load, `force.{x,y,z}`, `moment.{y,z}`):
+    /// their load on the shaft at the solution.
+    pub bearings: Vec<NodeReaction>,
+    /// The full state at the solution.
+    #[serde(skip)]
+    pub state: Vec<f64>,
+}
+
+/// The load a bearing-like element puts on its node at the static solution.
+#[derive(Clone, Debug, Serialize)]
+pub struct NodeReaction {
+    /// Element name.
+    pub name: String,
+    /// Force on the shaft (N), inertial x, y, z.
+    pub force_n: [f64; 3],
+    /// Moment on the shaft (N m) about y and z.
+    pub moment_n_m: [f64; 2],
+}
+
+/// The node loads of every element that publishes one ([`crate::element::SignalSpec::node_load`]),
+/// evaluated at state `y` (excitations off).
+pub fn node_reactions(model: &mut Model, y: &[f64]) -> Vec<NodeReaction> {
+    let shape = crate::element::SignalSpec::node_load();
+    let filter = model.elements_filter();
+    model.set_element_filter(crate::model::ElementFilter::NoExcitations);
+    model.element_loads(0.0, y);
+    model.set_element_filter(filter);
+    let mut out = Vec::new();
+    for (i, specs) in model.element_signals.iter().enumerate() {
+        if specs.len() != shape.len() || specs.iter().zip(&shape).any(|(a, b)| a.name != b.name) {
+            continue;
+        }
+        let mut v = [0.0; 5];
+        model.elements[i].write_signals(&mut v);
+        out.push(NodeReaction {
+            name: model.element_names[i].clone(),
+            force_n: [v[0], v[1], v[2]],
+            moment_n_m: [v[3], v[4]],
+        });
+    }
+    out
 }
 
 /// A rigid body's static displacement.
@@ -53,7 +94,8 @@ pub fn static_deflection(model: &mut Model, omega: f64) -> Result<StaticResult, 
             displacement.push([y[b], y[b + 1], y[b + 2], y[b + 3], y[b + 4]]);
         }
     }
-    Ok(StaticResult { speed_rpm: omega * 30.0 / std::f64::consts::PI, nodes, x, displacement, bodies })
+    let bearings = node_reactions(model, &y);
+    Ok(StaticResult { speed_rpm: omega * 30.0 / std::f64::consts::PI, nodes, x, displacement, bodies, bearings, state: y })
 }
 
 impl StaticResult {

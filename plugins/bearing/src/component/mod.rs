@@ -23,11 +23,13 @@ mod dynamic;
 mod operating;
 mod report;
 mod scene;
+mod set;
 
 pub use crate::spring_element::{BallBearingSpring, SpringOptions};
 pub use crate::thrust::ThrustDirection;
 pub use operating::{QuasiStaticSpec, RingDisplacement, RingLoad};
 pub use scene::{SceneBearing, bearings_in};
+pub use set::{Arrangement, BearingSetComponent};
 
 use crate::dynamics::equivalent::BallBearingQuasiStatic;
 use crate::dynamics::{DynamicsSpec, PreparedDynamics};
