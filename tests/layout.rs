@@ -290,3 +290,51 @@ fn a_run_of_the_spindle_starts_in_equilibrium_and_the_sleeve_keeps_its_preload()
         assert!((v / start - 1.0).abs() < 0.01, "rear axial {v} N against {start} N at the start");
     }
 }
+
+/// Axial stiffness of the named bearings on a rotor translated axially as a whole at `y`.
+fn rotor_axial_stiffness(model: &mut raceway_core::model::Model, y: &[f64], names: &[&str]) -> f64 {
+    let (o, n) = (model.structure.layout.flex_offset[0], model.structure.flex[0].nodes.len());
+    let h = 1e-8;
+    let total = |model: &mut raceway_core::model::Model, d: f64| {
+        let mut yp = y.to_vec();
+        for k in 0..n {
+            yp[o + 5 * k] += d;
+        }
+        names.iter().map(|b| signals(model, &yp, b)[0]).sum::<f64>()
+    };
+    -(total(model, h) - total(model, -h)) / (2.0 * h)
+}
+
+#[test]
+fn spring_and_position_rear_preloads_give_the_axial_modes_their_stiffnesses_predict() {
+    let w = 12000.0 * PI / 30.0;
+    let rotor_mass = 7800.0 * PI * (0.025f64.powi(2) * 0.5 + (0.05f64.powi(2) - 0.025f64.powi(2)) * 0.06);
+    let axial = |sets: &[&str]| {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap();
+        let mut model = common::load_with(&text, sets).build_for_analysis().unwrap();
+        let y = raceway_core::analysis::static_equilibrium(&mut model, w, true).unwrap();
+        let kf = rotor_axial_stiffness(&mut model, &y, &["front_1", "front_2"]);
+        let kr = rotor_axial_stiffness(&mut model, &y, &["rear"]);
+        let r = modal(&mut model, w).unwrap();
+        let f: Vec<f64> = r.modes.iter().filter(|m| m.whirl == Whirl::Axial).map(|m| m.frequency_hz).collect();
+        (kf, kr, f)
+    };
+    // spring: the rotor on the front pair, and through the rear bearing on the sleeve (1.5 kg)
+    // on its 1e5 N/m spring: two masses
+    let (kf, kr, f) = axial(&[]);
+    let (m, ms, ks) = (rotor_mass, 1.5, 1e5);
+    let (a, b, c) = (m * ms, -(m * (kr + ks) + ms * (kf + kr)), (kf + kr) * (kr + ks) - kr * kr);
+    let disc = (b * b - 4.0 * a * c).sqrt();
+    let spring_pred = [((-b - disc) / (2.0 * a)).sqrt() / (2.0 * PI), ((-b + disc) / (2.0 * a)).sqrt() / (2.0 * PI)];
+    // position: the rear outer ring clamped to ground with the same 300 N
+    let (kf_p, kr_p, f_p) = axial(&["rear.outer_ring=\"ground\"", "rear.preload=\"300 N\""]);
+    let position_pred = ((kf_p + kr_p) / m).sqrt() / (2.0 * PI);
+    eprintln!(
+        "spring: k_front {kf:.4e}, k_rear {kr:.4e}; axial modes {f:?} vs two-mass {spring_pred:?}\n\
+         position: k_front {kf_p:.4e}, k_rear {kr_p:.4e}; axial modes {f_p:?} vs one-mass {position_pred:.2}"
+    );
+    assert!((f[0] / spring_pred[0] - 1.0).abs() < 0.02, "spring: {} vs {}", f[0], spring_pred[0]);
+    assert!((f_p[0] / position_pred - 1.0).abs() < 0.02, "position: {} vs {position_pred}", f_p[0]);
+    // regression values (12000 rpm)
+    assert!((f[0] - 360.69).abs() < 0.05 && (f_p[0] - 471.50).abs() < 0.05, "{f:?} {f_p:?}");
+}
