@@ -208,9 +208,11 @@ fn the_spindle_sleeve_holds_its_spring_preload_in_the_static_solution() {
 }
 
 fn table2_spring(sets: &[&str]) -> raceway_core::scene::LoadedScene {
-    let text =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/paper-table2-spring-preload.toml"))
-            .unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/paper-table2-spring-preload.toml"
+    ))
+    .unwrap();
     common::load_with(&text, sets)
 }
 
@@ -235,10 +237,13 @@ fn a_spring_preload_keeps_its_load_and_takes_its_axial_stiffness_out() {
         let y = raceway_core::analysis::static_equilibrium(&mut model, w, true).unwrap();
         let left = signals(&mut model, &y, "left")[0];
         let right = signals(&mut model, &y, "right")[0];
-        let (kl, kr) = (axial_stiffness(&mut model, &y, "left", 1), axial_stiffness(&mut model, &y, "right", 9));
+        let (kl, kr) =
+            (axial_stiffness(&mut model, &y, "left", 1), axial_stiffness(&mut model, &y, "right", 9));
         let r = modal(&mut model, w).unwrap();
         let f = r.modes.iter().find(|m| m.whirl == Whirl::Axial).unwrap().frequency_hz;
-        eprintln!("{kind}: left {left:.3} N, right {right:.3} N, k_l {kl:.4e}, k_r {kr:.4e} N/m, axial mode {f:.2} Hz");
+        eprintln!(
+            "{kind}: left {left:.3} N, right {right:.3} N, k_l {kl:.4e}, k_r {kr:.4e} N/m, axial mode {f:.2} Hz"
+        );
         (left, right, kl, kr, f)
     };
     let (l_s, r_s, kl_s, kr_s, f_s) = axial_frequency("spring");
@@ -255,14 +260,19 @@ fn a_spring_preload_keeps_its_load_and_takes_its_axial_stiffness_out() {
     // f_spring/f_position = sqrt(k_r'/(k_l + k_r)) = 0.576 where the modal analysis gives 0.434:
     // under the 5000 N radial load the axial motion couples with the radial and tilt ones
     // through the contact angles, and the shaft's axial compliance counts (VALIDATION.md)
-    eprintln!("f_spring/f_position {:.4}, one-DOF sqrt(k_r'/(k_l + k_r)) {:.4}", f_s / f_p, (kr_s / (kl_p + kr_p)).sqrt());
+    eprintln!(
+        "f_spring/f_position {:.4}, one-DOF sqrt(k_r'/(k_l + k_r)) {:.4}",
+        f_s / f_p,
+        (kr_s / (kl_p + kr_p)).sqrt()
+    );
     assert!((f_p - 441.64).abs() < 0.05, "position: {f_p} Hz");
     assert!((f_s - 191.65).abs() < 0.05, "spring: {f_s} Hz");
 }
 
 #[test]
 fn a_tandem_front_set_with_a_preload_is_a_clear_error() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap();
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap();
     let scene = common::load_with(&text, &["front.arrangement=\"DT\""]);
     let err = scene.build_for_analysis().unwrap_err().to_string();
     assert!(err.contains("tandem set (DT) carries thrust towards +x only"), "{err}");
@@ -310,13 +320,16 @@ fn spring_and_position_rear_preloads_give_the_axial_modes_their_stiffnesses_pred
     let w = 12000.0 * PI / 30.0;
     let rotor_mass = 7800.0 * PI * (0.025f64.powi(2) * 0.5 + (0.05f64.powi(2) - 0.025f64.powi(2)) * 0.06);
     let axial = |sets: &[&str]| {
-        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap();
+        let text =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml"))
+                .unwrap();
         let mut model = common::load_with(&text, sets).build_for_analysis().unwrap();
         let y = raceway_core::analysis::static_equilibrium(&mut model, w, true).unwrap();
         let kf = rotor_axial_stiffness(&mut model, &y, &["front_1", "front_2"]);
         let kr = rotor_axial_stiffness(&mut model, &y, &["rear"]);
         let r = modal(&mut model, w).unwrap();
-        let f: Vec<f64> = r.modes.iter().filter(|m| m.whirl == Whirl::Axial).map(|m| m.frequency_hz).collect();
+        let f: Vec<f64> =
+            r.modes.iter().filter(|m| m.whirl == Whirl::Axial).map(|m| m.frequency_hz).collect();
         (kf, kr, f)
     };
     // spring: the rotor on the front pair, and through the rear bearing on the sleeve (1.5 kg)
@@ -325,7 +338,8 @@ fn spring_and_position_rear_preloads_give_the_axial_modes_their_stiffnesses_pred
     let (m, ms, ks) = (rotor_mass, 1.5, 1e5);
     let (a, b, c) = (m * ms, -(m * (kr + ks) + ms * (kf + kr)), (kf + kr) * (kr + ks) - kr * kr);
     let disc = (b * b - 4.0 * a * c).sqrt();
-    let spring_pred = [((-b - disc) / (2.0 * a)).sqrt() / (2.0 * PI), ((-b + disc) / (2.0 * a)).sqrt() / (2.0 * PI)];
+    let spring_pred =
+        [((-b - disc) / (2.0 * a)).sqrt() / (2.0 * PI), ((-b + disc) / (2.0 * a)).sqrt() / (2.0 * PI)];
     // position: the rear outer ring clamped to ground with the same 300 N
     let (kf_p, kr_p, f_p) = axial(&["rear.outer_ring=\"ground\"", "rear.preload=\"300 N\""]);
     let position_pred = ((kf_p + kr_p) / m).sqrt() / (2.0 * PI);

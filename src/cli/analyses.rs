@@ -232,10 +232,20 @@ pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &
         }
         for b in &r.bodies {
             let d = &b.displacement;
-            println!("{:>12}  {:>10}  {:>12.4}  {:>12.4}  {:>12.4}", b.name, "body", d[0] * 1e6, d[1] * 1e6, d[2] * 1e6);
+            println!(
+                "{:>12}  {:>10}  {:>12.4}  {:>12.4}  {:>12.4}",
+                b.name,
+                "body",
+                d[0] * 1e6,
+                d[1] * 1e6,
+                d[2] * 1e6
+            );
         }
         if !r.bearings.is_empty() {
-            println!("\n{:>12}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}", "on shaft", "F_x (N)", "F_y (N)", "F_z (N)", "M_y (N m)", "M_z (N m)");
+            println!(
+                "\n{:>12}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}",
+                "on shaft", "F_x (N)", "F_y (N)", "F_z (N)", "M_y (N m)", "M_z (N m)"
+            );
             for b in &r.bearings {
                 let (f, m) = (b.force_n, b.moment_n_m);
                 println!(

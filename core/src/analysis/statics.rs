@@ -95,7 +95,15 @@ pub fn static_deflection(model: &mut Model, omega: f64) -> Result<StaticResult, 
         }
     }
     let bearings = node_reactions(model, &y);
-    Ok(StaticResult { speed_rpm: omega * 30.0 / std::f64::consts::PI, nodes, x, displacement, bodies, bearings, state: y })
+    Ok(StaticResult {
+        speed_rpm: omega * 30.0 / std::f64::consts::PI,
+        nodes,
+        x,
+        displacement,
+        bodies,
+        bearings,
+        state: y,
+    })
 }
 
 impl StaticResult {

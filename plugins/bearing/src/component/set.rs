@@ -106,17 +106,26 @@ impl BearingSetComponent {
             (None, Some(list)) => {
                 return Err(BuildError::at(
                     "nodes",
-                    format!("a {:?} set has {n} bearings: give {n} nodes, not {}", self.arrangement, list.len()),
+                    format!(
+                        "a {:?} set has {n} bearings: give {n} nodes, not {}",
+                        self.arrangement,
+                        list.len()
+                    ),
                 ));
             }
-            (None, None) => return Err(BuildError::at("node", "give the set's `node` (or one per bearing: `nodes`)")),
+            (None, None) => {
+                return Err(BuildError::at("node", "give the set's `node` (or one per bearing: `nodes`)"));
+            }
         };
         let mut last = f64::NEG_INFINITY;
         for (k, name) in nodes.iter().enumerate() {
             if let Some(BodyRef::Node { flex, node }) = b.structure().find(name) {
                 let x = b.structure().flex[flex].nodes[node].position.x;
                 if x < last {
-                    return Err(BuildError::at(&format!("nodes[{k}]"), "list the nodes by increasing x (left to right)"));
+                    return Err(BuildError::at(
+                        &format!("nodes[{k}]"),
+                        "list the nodes by increasing x (left to right)",
+                    ));
                 }
                 last = x;
             }
@@ -127,7 +136,10 @@ impl BearingSetComponent {
             (Some(_), false) => {
                 return Err(BuildError::at(
                     "thrust_direction",
-                    format!("the {:?} arrangement fixes every bearing's direction: only a tandem set takes one", self.arrangement),
+                    format!(
+                        "the {:?} arrangement fixes every bearing's direction: only a tandem set takes one",
+                        self.arrangement
+                    ),
                 ));
             }
         };
@@ -152,7 +164,10 @@ impl BearingSetComponent {
         }
         for key in ["name", "node", "thrust_direction", "preload", "preload_kind", "type"] {
             if self.bearing.contains_key(key) {
-                return Err(BuildError::at(&format!("bearing.{key}"), "the set gives this to each bearing: write it on the set"));
+                return Err(BuildError::at(
+                    &format!("bearing.{key}"),
+                    "the set gives this to each bearing: write it on the set",
+                ));
             }
         }
         let mut out = Vec::with_capacity(n);
@@ -210,7 +225,9 @@ mod tests {
 
     #[test]
     fn a_tbt_set_shares_its_preload_in_the_tandem_pair() {
-        let s = set(&format!("name = \"f\"\narrangement = \"TBT\"\nnode = \"r.n0\"\npreload = \"300 N\"\n{BEARING}"));
+        let s = set(&format!(
+            "name = \"f\"\narrangement = \"TBT\"\nnode = \"r.n0\"\npreload = \"300 N\"\n{BEARING}"
+        ));
         let b = s.bearings(&ModelBuilder::new()).unwrap();
         let dirs: Vec<_> = b.iter().map(|c| c.thrust_direction).collect();
         assert_eq!(dirs, [ThrustDirection::PlusX, ThrustDirection::PlusX, ThrustDirection::MinusX]);
@@ -222,13 +239,17 @@ mod tests {
 
     #[test]
     fn a_preloaded_tandem_set_is_the_tandem_mistake() {
-        let s = set(&format!("name = \"f\"\narrangement = \"DT\"\nnode = \"r.n0\"\npreload = \"300 N\"\n{BEARING}"));
+        let s = set(&format!(
+            "name = \"f\"\narrangement = \"DT\"\nnode = \"r.n0\"\npreload = \"300 N\"\n{BEARING}"
+        ));
         let e = s.bearings(&ModelBuilder::new()).unwrap_err();
         assert_eq!(e.path, "preload");
         assert!(e.message.contains("towards +x only") && e.message.contains("`f_1`, `f_2`"), "{}", e.message);
         let s = set(&format!("name = \"f\"\narrangement = \"DB\"\nnodes = [\"r.n0\"]\n{BEARING}"));
         assert!(s.bearings(&ModelBuilder::new()).unwrap_err().message.contains("give 2 nodes"));
-        let s = set(&format!("name = \"f\"\narrangement = \"DB\"\nnode = \"r.n0\"\nthrust_direction = \"-x\"\n{BEARING}"));
+        let s = set(&format!(
+            "name = \"f\"\narrangement = \"DB\"\nnode = \"r.n0\"\nthrust_direction = \"-x\"\n{BEARING}"
+        ));
         assert_eq!(s.bearings(&ModelBuilder::new()).unwrap_err().path, "thrust_direction");
     }
 }
