@@ -176,6 +176,21 @@ pub struct Linearization {
 /// no flexible body or nothing can move.
 pub fn free_dofs(model: &Model) -> Result<Vec<Dof>, AnalysisError> {
     let s = &model.structure;
+    // a spinning body's gyroscopic coupling is not in the linearisation (rigid bodies enter at
+    // rest: housings, sleeves), so spinning ones are refused rather than analysed wrongly
+    let spinning: Vec<_> = s
+        .rigid
+        .iter()
+        .filter(|b| b.spinning || b.angular_velocity.norm() > 0.0)
+        .take(5)
+        .map(|b| format!("`{}`", b.name))
+        .collect();
+    if !spinning.is_empty() {
+        return Err(AnalysisError::Unsupported(format!(
+            "linearised analyses take free rigid bodies at rest only (housings, sleeves); this scene has spinning free rigid bodies: {} (model a rotor as a `shaft` or `rigid_shaft`)",
+            spinning.join(", ")
+        )));
+    }
     if s.flex.is_empty() {
         return Err(AnalysisError::Unsupported(
             "the scene has no flexible body (no `shaft` or `linear_flexible_body`)".into(),
