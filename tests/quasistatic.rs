@@ -50,7 +50,8 @@ fn quasistatic_json_shape_and_jones_harris_rows() {
     let b = &v["bearings"][0];
     let mut keys: Vec<&String> = b.as_object().unwrap().keys().collect();
     keys.sort();
-    assert_eq!(keys, ["balls", "cage_speed_rad_s", "name", "ring_displacement", "stiffness"]);
+    assert_eq!(keys, ["balls", "cage_speed_rad_s", "control", "name", "ring_displacement", "stiffness"]);
+    assert_eq!(b["control"], "outer");
     assert_eq!(b["name"], "left");
     let mut rk: Vec<&String> = b["ring_displacement"].as_object().unwrap().keys().collect();
     rk.sort();
@@ -69,6 +70,11 @@ fn quasistatic_json_shape_and_jones_harris_rows() {
             "load_inner_n",
             "load_outer_n",
             "orbital_speed_rad_s",
+            "outer_control",
+            "peak_pressure_inner_pa",
+            "peak_pressure_outer_pa",
+            "semi_axes_inner_m",
+            "semi_axes_outer_m",
             "spin_speed_rad_s"
         ]
     );

@@ -358,7 +358,7 @@ impl BallBearingComponent {
         let op = self.operating(speed).map_err(build_error)?;
         let s = jh.solve(&op).map_err(|e| BuildError::at("", format!("bearing `{name}`: {e}")))?;
         Ok(OperatingReport {
-            json: report::bearing_json(&name, &s),
+            json: report::bearing_json(&name, &s, self.quasistatic.control),
             text: report::table_text(&name, &s),
             name,
         })

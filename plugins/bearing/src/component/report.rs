@@ -1,12 +1,15 @@
 //! What the `angular_contact_ball_bearing` component reports as its quasi-static operating point
 //! (`Component::operating_point`, printed by `raceway quasistatic`), as JSON and as a table:
 //!
-//! Jones–Harris (the default): {"name", "ring_displacement": {"axial_m", "radial_y_m",
-//! "radial_z_m", "tilt_y_rad", "tilt_z_rad"}, "stiffness": 5×5, "cage_speed_rad_s", "balls":
-//! [{"azimuth_deg", "load_inner_n", "load_outer_n", "contact_angle_inner_deg",
-//! "contact_angle_outer_deg", "orbital_speed_rad_s", "spin_speed_rad_s",
-//! "film_central_inner_m"}]}. `film_central_inner_m` is the Hamrock–Dowson central film (notes
-//! §4.1) at the inner contact, null for an unloaded ball.
+//! Jones–Harris (the default): {"name", "control" (the raceway control used: "outer", "inner"
+//! or "jones"), "ring_displacement": {"axial_m", "radial_y_m", "radial_z_m", "tilt_y_rad",
+//! "tilt_z_rad"}, "stiffness": 5×5, "cage_speed_rad_s", "balls": [{"azimuth_deg",
+//! "load_inner_n", "load_outer_n", "contact_angle_inner_deg", "contact_angle_outer_deg",
+//! "orbital_speed_rad_s", "spin_speed_rad_s", "film_central_inner_m", "outer_control" (this
+//! ball's controlling race is the outer), "peak_pressure_inner_pa", "peak_pressure_outer_pa",
+//! "semi_axes_inner_m", "semi_axes_outer_m" ([a, b] of the Hertz ellipse)}]}.
+//! `film_central_inner_m` is the Hamrock–Dowson central film (notes §4.1) at the inner contact,
+//! null for an unloaded ball.
 //!
 //! With `--traction`, a dynamic bearing under a pure axial load is solved instead without a
 //! raceway-control hypothesis, its friction from the scene's traction law
@@ -18,6 +21,7 @@
 //! pitch and the share are null at rest.
 
 use crate::QuasiStaticSolution;
+use crate::quasistatic::RacewayControl;
 use crate::traction_equilibrium::{TractionContact, TractionEquilibrium};
 use serde_json::{Value, json};
 
@@ -29,10 +33,11 @@ macro_rules! put {
     }};
 }
 
-pub(super) fn bearing_json(name: &str, s: &QuasiStaticSolution) -> Value {
+pub(super) fn bearing_json(name: &str, s: &QuasiStaticSolution, control: RacewayControl) -> Value {
     let q = s.ring_displacement;
     json!({
         "name": name,
+        "control": control,
         "ring_displacement": {
             "axial_m": q[0], "radial_y_m": q[1], "radial_z_m": q[2], "tilt_y_rad": q[3], "tilt_z_rad": q[4]
         },
@@ -47,6 +52,11 @@ pub(super) fn bearing_json(name: &str, s: &QuasiStaticSolution) -> Value {
             "orbital_speed_rad_s": b.orbital_speed,
             "spin_speed_rad_s": b.spin_speed,
             "film_central_inner_m": b.film_central_inner,
+            "outer_control": b.outer_control,
+            "peak_pressure_inner_pa": b.peak_pressure_inner,
+            "peak_pressure_outer_pa": b.peak_pressure_outer,
+            "semi_axes_inner_m": [b.semi_axes_inner.0, b.semi_axes_inner.1],
+            "semi_axes_outer_m": [b.semi_axes_outer.0, b.semi_axes_outer.1],
         })).collect::<Vec<_>>(),
     })
 }
