@@ -15,7 +15,10 @@
 #      10 minutes, so that Slurm itself kills task 2: SIGTERM at the limit, SIGKILL KillWait
 #      later. That is the real time-limit path; `scancel --signal=TERM` would only imitate
 #      its first half. Slurm keeps time limits in whole minutes and checks them every 30 s,
-#      so the kill comes 60 to 90 s after the task starts: each shard is sized to run longer;
+#      so the kill comes 60 to 90 s after the task starts. The sweep is one speed × three
+#      step caps (1e-5 s, 1e-6 s, 2e-5 s), one case a shard: shard 2's case (1 µs steps) is
+#      the slow one that must outlast the limit, the other two take seconds, so the check
+#      costs little more than that one case twice (in the shards and unsharded);
 #   3. checks that task 2 ended in TIMEOUT, that its shard.json says "finished": false and that
 #      `raceway merge` refuses the shards (exit code 1, "did not finish"); resubmits task 2
 #      alone with the same arguments (--resume), merges, and compares with cmp every file of
@@ -29,9 +32,10 @@
 #
 # Environment: RACEWAY (default target/release/raceway under the repo root: the git work tree
 # of the current folder, else this script's parent folder), SLURM_CHECK_DURATION (simulated
-# time of each case, default "12 s": about 2.5 minutes a shard on a 2-core machine, about 9
-# minutes in all; raise it on a faster one if task 2 finishes before its limit),
-# SLURM_CHECK_KEEP=1 keeps the temporary folder.
+# time of each case, default "40 s": the slow case takes about 130 s of CPU with the debug
+# binary and 90 s with the release one on this 2-core machine; the whole check about 4 minutes;
+# raise it on a faster machine if task 2 finishes before its limit), SLURM_CHECK_KEEP=1 keeps
+# the temporary folder.
 set -uo pipefail
 
 started_at=$SECONDS
@@ -49,13 +53,14 @@ case $RACEWAY in /*) ;; *) RACEWAY=$root/$RACEWAY ;; esac
 
 N=3
 scene=$root/scenes/quickstart-jeffcott.toml # absolute: the scene path is part of the plan
-duration=${SLURM_CHECK_DURATION:-12 s}
+duration=${SLURM_CHECK_DURATION:-40 s}
 # The sweep's arguments, the same for every task, the resubmission and the unsharded run: the
-# quickstart Jeffcott rotor at 11 speeds. A step of at most 1 µs makes each case cost about 3 s
-# of wall time per simulated second (~35 s a case, ~2.5 min a shard of 4) while its records
-# stay small (1 kHz, 3 channels): a shard must outlast the 60-90 s it takes Slurm to kill it.
-sweep_args=("$scene" --speeds 2000:7000:500rpm --duration "$duration" --settle "1 s"
-    --set 'simulation.max_step="1e-6 s"' --set 'output.rate="1 kHz"'
+# quickstart Jeffcott rotor at one speed with three step caps. Shards hold the cases with
+# index % N == K - 1, so shard 2 holds the 1 µs case alone (about 3 s of CPU per simulated
+# second in debug): it must outlast the 60-90 s it takes Slurm to kill it. The records stay
+# small (1 kHz, 3 channels).
+sweep_args=("$scene" --speeds 5000rpm --duration "$duration" --settle "1 s"
+    --vary 'simulation.max_step=1e-5s,1e-6s,2e-5s' --set 'output.rate="1 kHz"'
     --set 'output.channels=["disk.position"]' --channels disk.position.y --no-report)
 
 # ---- the temporary folder and the exit trap ------------------------------------------------
