@@ -81,13 +81,31 @@ fn dynamic_bearing_run_gets_every_section() {
     }
     assert!(html.contains("Orbit of <code>shaft.n0</code>"));
     assert!(html.contains("left.outer_race.force.y"));
-    // lines: 1×, 2× at 10000 rpm, f_VC of the 12 balls at 15°; no bending line, and why
+    // lines: 1×, 2× at 10000 rpm, f_VC of the 12 balls at their operating contact angles (issue
+    // 15: not the free 15°): Z times the cage speed of `raceway quasistatic` at that speed, which
+    // lies between the pure-rolling cage frequencies (f_s/2)(1 − D cos α/d_m) at the inner and
+    // the outer operating angle; no bending line, and why
     assert!((s.shaft_speed_hz.unwrap() - 10_000.0 / 60.0).abs() < 1e-9);
     let line = |l: &str| s.lines.iter().find(|x| x.label == l).map(|x| x.frequency_hz);
     assert!((line("2×").unwrap() - 2.0 * 10_000.0 / 60.0).abs() < 1e-9);
-    let gamma = 12.3 * 15f64.to_radians().cos() / 65.004;
-    let f_vc = 12.0 * 0.5 * (10_000.0 / 60.0) * (1.0 - gamma);
+    let out = raceway()
+        .args(["quasistatic", &scene("bearing-axial-preload.toml"), "--speed", "10000rpm", "--json"])
+        .output()
+        .unwrap();
+    let q: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let b = &q["bearings"][0];
+    let f_vc = 12.0 * b["cage_speed_rad_s"].as_f64().unwrap() / std::f64::consts::TAU;
     assert!((line("f_VC").unwrap() - f_vc).abs() < 1e-9 * f_vc, "{:?}", s.lines);
+    let rolling = |key: &str| {
+        let alpha = b["balls"][0][key].as_f64().unwrap().to_radians();
+        12.0 * 0.5 * (10_000.0 / 60.0) * (1.0 - 12.3 * alpha.cos() / 65.004)
+    };
+    let (a, c) = (rolling("contact_angle_inner_deg"), rolling("contact_angle_outer_deg"));
+    assert!(f_vc > a.min(c) * 0.999 && f_vc < a.max(c) * 1.001, "{f_vc} not within [{a}, {c}]");
+    let free = 12.0 * 0.5 * (10_000.0 / 60.0) * (1.0 - 12.3 * 15f64.to_radians().cos() / 65.004);
+    assert!(f_vc > free * 1.002, "the operating angle ({f_vc} Hz) is above the free one ({free} Hz)");
+    // regression: 12 × 430.931 rad/s / 2π (Jones–Harris, outer control, at 10000 rpm)
+    assert!((f_vc - 823.017).abs() < 0.01, "{f_vc}");
     assert!(line("1st bending").is_none());
     // built for analysis the balls are the bearing's equivalent; the rigid shaft is one node
     assert!(
@@ -144,6 +162,14 @@ fn rotor_on_spring_bearings_reports_absent_bearing_sections() {
     }
     let bending = s.lines.iter().find(|l| l.label == "1st bending").unwrap();
     assert!(bending.frequency_hz > 100.0 && bending.frequency_hz < 2000.0, "{bending:?}");
+    // the first lateral pair, split by speed, both marked; the bending line is its forward member
+    // (issue 15: not the backward one). Regression values: `raceway modal --speed 5400rpm`.
+    let at = |l: &str| s.lines.iter().find(|x| x.label == l).map(|x| x.frequency_hz).unwrap();
+    assert!((at("1st lateral bw") - 466.391).abs() < 0.01 && (at("1st lateral fw") - 467.567).abs() < 0.01);
+    assert!(
+        (bending.frequency_hz - 467.567).abs() < 0.01 && bending.what.contains("forward whirl"),
+        "{bending:?}"
+    );
     check_images(&html, dir.path(), &s.images);
 
     // A run without bearing or rotor channels: only the facts and lines are left.
@@ -249,5 +275,7 @@ fn coupled_scene_report_marks_the_bending_mode() {
     let line = |l: &str| s.lines.iter().find(|x| x.label == l).map(|x| x.frequency_hz);
     let bending = line("1st bending").expect("the bending line");
     assert!(bending > 440.0 && bending < 490.0, "{bending}");
+    // the forward member of the pair 463.70 (bw) / 465.77 (fw) Hz (`raceway modal --speed 5400rpm`)
+    assert!((bending - 465.773).abs() < 0.01, "{bending}");
     assert!(line("f_VC left").is_some() && line("f_VC right").is_some(), "{:?}", s.lines);
 }

@@ -9,7 +9,8 @@ const START: [u8; 3] = [44, 160, 44];
 const END: [u8; 3] = [214, 39, 40];
 
 /// The factor and unit to show `values` (stored in `unit`) in: lengths and angles (`m`, `m/s`,
-/// `rad`, …) go to µ… when every |value| is below 1e-3 and to m… below 1; other units stay.
+/// `rad`, …) go to µ… when every |value| is below 1e-3 and to m… below 1; angles of 0.01 rad
+/// and more go to degrees; other units stay.
 pub fn display_unit<'a>(unit: &str, values: impl IntoIterator<Item = &'a f64>) -> (f64, String) {
     let big = values.into_iter().filter(|v| v.is_finite()).fold(0.0f64, |a, v| a.max(v.abs()));
     // Lengths (`m`, `m/s`, `m/s^2`) and angles (`rad`, not the speed `rad/s`).
@@ -19,6 +20,11 @@ pub fn display_unit<'a>(unit: &str, values: impl IntoIterator<Item = &'a f64>) -
         _ => return (1.0, unit.to_string()),
     };
     let rest = &unit[base.len()..];
+    // Angles of a degree or so and more (contact angles) read in degrees, as the ball plots
+    // show them; small ones (tilts, misalignments) in mrad or µrad.
+    if base == "rad" && big >= 1e-2 {
+        return (180.0 / std::f64::consts::PI, "deg".to_string());
+    }
     if big < 1e-3 {
         (1e6, format!("µ{base}{rest}"))
     } else if big < 1.0 {
@@ -72,6 +78,9 @@ mod tests {
         assert_eq!(display_unit("m", &[1.5, f64::NAN]), (1.0, "m".to_string()));
         assert_eq!(display_unit("m/s", &[1e-4]), (1e6, "µm/s".to_string()));
         assert_eq!(display_unit("rad", &[1e-5]), (1e6, "µrad".to_string()));
+        assert_eq!(display_unit("rad", &[5e-3]), (1e3, "mrad".to_string()));
+        // contact angles in degrees, as the ball plots (issue 15)
+        assert_eq!(display_unit("rad", &[0.3, 0.35]), (180.0 / std::f64::consts::PI, "deg".to_string()));
         assert_eq!(display_unit("rad/s", &[1e-5]), (1.0, "rad/s".to_string()));
         assert_eq!(display_unit("N", &[1e-5]), (1.0, "N".to_string()));
         assert_eq!(display_unit("N m", &[1e-5]), (1.0, "N m".to_string()));

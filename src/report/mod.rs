@@ -1,7 +1,7 @@
 //! `raceway report DIR`: one self-contained HTML page of a run directory with its plots.
 //!
-//! [`write_report`] reads the run (`channels.npy`, `index.json`, `summary.json`), rebuilds the
-//! scene it ran (the `scene` table of `summary.json`, after `--set` overrides) and writes
+//! [`write_report`] reads the run (`channels.npy`, `index.json`, `summary.json`), loads the
+//! scene it ran (`scene.toml`, after every override) and writes
 //! `DIR/report.html` with PNG images in `DIR/report/`, referenced by relative path. The page
 //! holds a table of run facts and, for whatever channels the run recorded:
 //!
@@ -32,7 +32,6 @@
 mod html;
 pub mod scene;
 pub mod sweep;
-mod toml_text;
 
 use crate::plot::channels::{display_unit, orbit_chart, time_trace_chart};
 use crate::plot::run_data::{Channel, RunData};
@@ -43,7 +42,7 @@ use html::{esc, text};
 use raceway_core::analysis::runup::{self, RunUpOptions, RunUpPoint, run_up};
 use raceway_core::analysis::spectrum::peaks;
 use raceway_core::joint::SpeedProfile;
-use scene::{Bearing, RotorNode, SceneInfo, first_bending};
+use scene::{Bearing, RotorNode, SceneInfo, rotor_modes};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -148,7 +147,7 @@ pub fn write_report_with(dir: &Path, opts: &ReportOptions) -> Result<ReportSumma
     let summary_path = dir.join("summary.json");
     let summary: Option<serde_json::Value> =
         std::fs::read_to_string(&summary_path).ok().and_then(|t| serde_json::from_str(&t).ok());
-    let info = SceneInfo::from_summary(summary.as_ref());
+    let info = SceneInfo::from_run(dir, summary.as_ref());
     let out = opts.out_dir.clone().unwrap_or_else(|| dir.to_path_buf());
     let img_dir = out.join(IMAGES);
     std::fs::create_dir_all(&img_dir).with_context(|| format!("cannot create {}", img_dir.display()))?;
@@ -430,59 +429,76 @@ impl<'a> Report<'a> {
                 self.line_notes.push(format!("bearing `{}`: its shaft speed is unknown", b.name));
                 continue;
             };
-            let g = &b.geometry;
-            let alpha = g.free_contact_angle;
-            let f = g.frequencies(s.hz, alpha);
+            // The bearing's own characteristic frequencies at its operating point at this speed
+            // (the component's `operating_point`: operating contact angles, not the free one).
+            let declared =
+                info.loaded.as_ref().map(|l| l.operating_points(Some(2.0 * PI * s.hz), false, Some(&b.name)));
+            let frequencies = match declared {
+                Some(Ok(reports)) => reports.into_iter().flat_map(|r| r.frequencies).collect::<Vec<_>>(),
+                Some(Err(e)) => {
+                    self.line_notes.push(format!("bearing `{}`: no operating point ({e})", b.name));
+                    continue;
+                }
+                None => continue,
+            };
             let suffix = if several { format!(" {}", b.name) } else { String::new() };
-            let how = format!(
-                "bearing `{}`: Z = {}, D = {:.3} mm, d_m = {:.3} mm, free contact angle α0 = {:.2}°, at {:.1} rpm",
-                b.name,
-                g.ball_count,
-                g.ball_diameter * 1e3,
-                g.pitch_diameter * 1e3,
-                alpha.to_degrees(),
-                s.hz * 60.0
-            );
-            push(
-                self,
-                format!("f_c{suffix}"),
-                f.cage,
-                format!("cage frequency (f_s/2)(1 − D cos α0/d_m) of {how}"),
-                false,
-            );
-            push(
-                self,
-                format!("f_VC{suffix}"),
-                f.varying_compliance,
-                format!("varying-compliance frequency Z f_c of {how}"),
-                true,
-            );
-            push(
-                self,
-                format!("BPFI{suffix}"),
-                f.ball_pass_inner,
-                format!("ball-pass frequency of the inner race (Z f_s/2)(1 + D cos α0/d_m) of {how}"),
-                false,
-            );
+            for f in frequencies {
+                push(
+                    self,
+                    format!("{}{suffix}", f.label),
+                    f.hz,
+                    format!("bearing `{}`: {}", b.name, f.what),
+                    f.mark,
+                );
+            }
         }
         match &info.loaded {
             Some(loaded) => {
                 let omega = speed.map_or(0.0, |s| 2.0 * PI * s.hz);
                 let body = rotor.map(|r| r.body.as_str());
-                match first_bending(loaded, omega, body) {
-                    Ok(b) => push(
-                        self,
-                        "1st bending".into(),
-                        b.frequency_hz,
-                        format!(
-                            "first bending mode (mode {}, {} whirl) of the modal analysis of the scene at {:.1} rpm",
-                            b.rank,
-                            b.whirl.as_str(),
-                            omega * 30.0 / PI
-                        ),
-                        true,
-                    ),
-                    Err(why) => self.line_notes.push(format!("no bending line: {why}")),
+                let rpm = omega * 30.0 / PI;
+                match rotor_modes(loaded, omega, body) {
+                    Ok(modes) => {
+                        let split = modes.lateral.len() > 1;
+                        for (i, m) in modes.lateral.iter().enumerate() {
+                            let label = if split {
+                                format!("1st lateral {}", whirl_short(m.whirl))
+                            } else {
+                                "1st lateral".into()
+                            };
+                            let pair = if split {
+                                format!(", {} of the pair", if i == 0 { "lower" } else { "upper" })
+                            } else {
+                                String::new()
+                            };
+                            push(
+                                self,
+                                label,
+                                m.frequency_hz,
+                                format!(
+                                    "first lateral mode (mode {}, {} whirl{pair}) of the modal analysis of the scene at {rpm:.1} rpm",
+                                    m.rank,
+                                    m.whirl.as_str()
+                                ),
+                                true,
+                            );
+                        }
+                        match modes.bending {
+                            Ok(b) => push(
+                                self,
+                                "1st bending".into(),
+                                b.frequency_hz,
+                                format!(
+                                    "first bending mode (mode {}, {} whirl) of the modal analysis of the scene at {rpm:.1} rpm",
+                                    b.rank,
+                                    b.whirl.as_str(),
+                                ),
+                                true,
+                            ),
+                            Err(why) => self.line_notes.push(format!("no bending line: {why}")),
+                        }
+                    }
+                    Err(why) => self.line_notes.push(format!("no lateral or bending line: {why}")),
                 }
             }
             None => self.line_notes.push("no bending line: the scene could not be rebuilt".into()),
@@ -1144,6 +1160,15 @@ impl<'a> Report<'a> {
 }
 
 /// Min and max over channels, sample by sample (NaN samples skipped).
+/// `bw`, `fw` or the whirl's name, for short labels.
+fn whirl_short(w: raceway_core::analysis::Whirl) -> &'static str {
+    match w {
+        raceway_core::analysis::Whirl::Forward => "fw",
+        raceway_core::analysis::Whirl::Backward => "bw",
+        other => other.as_str(),
+    }
+}
+
 fn envelope(ch: &[Channel]) -> (Vec<f64>, Vec<f64>) {
     let n = ch.iter().map(|c| c.values.len()).min().unwrap_or(0);
     let mut lo = vec![f64::NAN; n];

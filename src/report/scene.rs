@@ -1,8 +1,8 @@
-//! What a report needs to know of the scene a run was made from: the scene rebuilt from
-//! `summary.json` (its table after overrides), the rotor node to show, the spin-speed profiles,
-//! the ball bearings with their geometry, and the first bending mode from a modal analysis.
+//! What a report needs to know of the scene a run was made from: the scene as it ran (the run
+//! folder's `scene.toml`, after every override), the rotor node to show, the spin-speed
+//! profiles, the ball bearings with their geometry, and the rotor's lateral and bending modes
+//! from a modal analysis.
 
-use super::toml_text::to_toml;
 use anyhow::{Context as _, Result, anyhow};
 use raceway_bearing::BearingGeometry;
 use raceway_bearing::component::bearings_in;
@@ -51,21 +51,21 @@ pub struct SceneInfo {
 }
 
 impl SceneInfo {
-    /// Rebuilds the scene from `summary` (the parsed `summary.json`): its `scene` table is
-    /// written back as TOML and loaded with the scene file's directory as base. Nothing fails:
-    /// what cannot be known is listed in `problems`.
-    pub fn from_summary(summary: Option<&serde_json::Value>) -> Self {
+    /// Loads the scene of the run folder `dir`: its `scene.toml` (the scene as it ran), with the
+    /// directory of the scene file named in `summary` (the parsed `summary.json`) as the base of
+    /// relative paths. Nothing fails: what cannot be known is listed in `problems`.
+    pub fn from_run(dir: &Path, summary: Option<&serde_json::Value>) -> Self {
         let mut info = SceneInfo::default();
         let Some(summary) = summary else {
             info.problems.push("summary.json is missing or unreadable: the scene is unknown".into());
             return info;
         };
-        match load(summary) {
+        match load(dir, summary) {
             Ok(l) => {
                 info.read(&l);
                 info.loaded = Some(l);
             }
-            Err(e) => info.problems.push(format!("the scene cannot be rebuilt from summary.json: {e:#}")),
+            Err(e) => info.problems.push(format!("the scene cannot be rebuilt: {e:#}")),
         }
         info
     }
@@ -173,22 +173,21 @@ fn node_at(loaded: &LoadedScene, shaft: &str, at: &str) -> Option<usize> {
     body.nodes.iter().position(|n| (n.position.x - x).abs() <= 1e-6)
 }
 
-/// The scene of `summary.json` as it ran.
-fn load(summary: &serde_json::Value) -> Result<LoadedScene> {
-    let table = summary
-        .get("scene")
-        .and_then(|v| v.as_object())
-        .ok_or_else(|| anyhow!("it holds no `scene` table"))?;
-    let text = to_toml(table)?;
+/// The scene of run folder `dir` as it ran: `DIR/scene.toml`.
+fn load(dir: &Path, summary: &serde_json::Value) -> Result<LoadedScene> {
+    let path = dir.join("scene.toml");
+    let text = std::fs::read_to_string(&path).with_context(|| {
+        format!("cannot read {} (a run folder written before runs kept their scene)", path.display())
+    })?;
     let file = summary.get("scene_file").and_then(|v| v.as_str()).unwrap_or("scene");
-    let dir = Path::new(file).parent().map(Path::to_path_buf).unwrap_or_default();
-    let name = format!("{file} (as run, from summary.json)");
-    LoadedScene::from_str(&text, &name, dir, &[])
+    let base = Path::new(file).parent().map(Path::to_path_buf).unwrap_or_default();
+    let name = format!("{} (as run)", path.display());
+    LoadedScene::from_str(&text, &name, base, &[])
         .map_err(|e| anyhow!("{e}"))
         .context("the scene does not load")
 }
 
-/// The first bending mode of a rotor.
+/// A mode of the rotor marked on the spectra.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bending {
     /// Damped natural frequency (Hz).
@@ -199,35 +198,63 @@ pub struct Bending {
     pub rank: usize,
 }
 
+/// The rotor's modes a spectrum marks: the first lateral pair and the first bending mode.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RotorModes {
+    /// The lowest lateral (non-axial) mode and, when the next lateral mode lies within
+    /// [`PAIR_SPREAD`] of it, its partner (the backward and forward whirl of one mode at speed).
+    pub lateral: Vec<Bending>,
+    /// The first bending mode (forward member of its pair when the pair is split by speed), or
+    /// why there is none.
+    pub bending: Result<Bending, String>,
+}
+
 /// Share of a mode's lateral motion along `body` that a straight line (a rigid-body motion)
 /// leaves unexplained, above which the mode counts as bending.
 const BENDING_SHARE: f64 = 0.05;
 
-/// The lowest bending mode of `body` (or of every flexible body when `None`) at `omega`
-/// (rad/s): the lowest non-axial mode whose lateral shape along the body is not a straight line
-/// (cylindrical and conical rigid-body modes on soft supports are skipped). The scene is built
-/// for analysis, so dynamic bearings count as their Jones–Harris equivalents. `Err` says why
-/// there is none: the analysis refuses the scene (other free rigid bodies), the rotor is a
-/// single node, or no mode bends.
-pub fn first_bending(loaded: &LoadedScene, omega: f64, body: Option<&str>) -> Result<Bending, String> {
+/// Largest relative distance of two lateral modes that count as one pair (backward and forward
+/// whirl split by the gyroscopic effect).
+const PAIR_SPREAD: f64 = 0.15;
+
+/// The rotor's lateral and bending modes of `body` (or of every flexible body when `None`) at
+/// `omega` (rad/s). The first bending mode is the lowest non-axial mode whose lateral shape
+/// along the body is not a straight line (cylindrical and conical rigid-body modes on soft
+/// supports are skipped); at speed its pair splits into backward and forward whirl, and the
+/// forward one (the one unbalance excites) is taken. The scene is built for analysis, so
+/// dynamic bearings count as their Jones–Harris equivalents. `Err` says why the analysis gives
+/// nothing (it refuses the scene, other free rigid bodies); `bending`'s `Err` why no mode bends
+/// (the rotor is a single node, or no mode bends).
+pub fn rotor_modes(loaded: &LoadedScene, omega: f64, body: Option<&str>) -> Result<RotorModes, String> {
     let mut model =
         loaded.build_for_analysis().map_err(|e| format!("the scene does not build for analysis: {e}"))?;
     let result = analysis::modal(&mut model, omega)
         .map_err(|e| format!("the modal analysis refuses the scene: {e}"))?;
+    let lateral_modes: Vec<(usize, &analysis::Mode)> = (result.modes.iter().enumerate())
+        .filter(|(_, m)| m.whirl != Whirl::Axial && m.frequency_hz > 0.0)
+        .collect();
+    let line = |(k, m): (usize, &analysis::Mode)| Bending {
+        frequency_hz: m.frequency_hz,
+        whirl: m.whirl,
+        rank: k + 1,
+    };
+    let pair = |i: usize| -> Vec<Bending> {
+        let mut v = vec![line(lateral_modes[i])];
+        if let Some(&next) = lateral_modes.get(i + 1)
+            && next.1.frequency_hz <= lateral_modes[i].1.frequency_hz * (1.0 + PAIR_SPREAD)
+        {
+            v.push(line(next));
+        }
+        v
+    };
+    let lateral = if lateral_modes.is_empty() { vec![] } else { pair(0) };
     let idx: Vec<usize> = (0..result.nodes.len())
         .filter(|&i| body.is_none_or(|b| result.nodes[i].strip_prefix(b).is_some_and(|r| r.starts_with('.'))))
         .collect();
     let what = body.map_or("the rotor".to_string(), |b| format!("`{b}`"));
-    if idx.len() < 3 {
-        return Err(format!("{what} has {} node(s): a rigid rotor has no bending modes", idx.len()));
-    }
-    for (k, m) in result.modes.iter().enumerate() {
-        if m.whirl == Whirl::Axial || m.frequency_hz <= 0.0 {
-            continue;
-        }
+    let bends = |m: &analysis::Mode| {
         let x: Vec<f64> = idx.iter().map(|&i| result.node_x[i]).collect();
-        let mut unexplained = 0.0;
-        let mut total = 0.0;
+        let (mut unexplained, mut total) = (0.0, 0.0);
         for c in [1, 2] {
             for part in [0, 1] {
                 let u: Vec<f64> = idx
@@ -242,11 +269,21 @@ pub fn first_bending(loaded: &LoadedScene, omega: f64, body: Option<&str>) -> Re
                 total += t;
             }
         }
-        if total > 0.0 && unexplained / total > BENDING_SHARE {
-            return Ok(Bending { frequency_hz: m.frequency_hz, whirl: m.whirl, rank: k + 1 });
+        total > 0.0 && unexplained / total > BENDING_SHARE
+    };
+    let bending = if idx.len() < 3 {
+        Err(format!("{what} has {} node(s): a rigid rotor has no bending modes", idx.len()))
+    } else {
+        match lateral_modes.iter().position(|(_, m)| bends(m)) {
+            Some(i) => {
+                let p = pair(i);
+                let forward = p.iter().find(|b| b.whirl == Whirl::Forward).unwrap_or(&p[0]);
+                Ok(forward.clone())
+            }
+            None => Err(format!("no mode of {what} bends among the {} modes found", result.modes.len())),
         }
-    }
-    Err(format!("no mode of {what} bends among the {} modes found", result.modes.len()))
+    };
+    Ok(RotorModes { lateral, bending })
 }
 
 /// Σ of the squared residuals of the least-squares line through (x, u), and Σ u².
@@ -264,18 +301,21 @@ fn line_residual(x: &[f64], u: &[f64]) -> (f64, f64) {
 mod tests {
     use super::*;
 
-    fn summary_of(scene: &str, set: &[&str]) -> serde_json::Value {
+    /// A run folder holding the scene's `scene.toml` (after `set`) and its summary.
+    fn run_of(scene: &str, set: &[&str]) -> (tempfile::TempDir, serde_json::Value) {
         let path = format!("{}/scenes/{scene}", env!("CARGO_MANIFEST_DIR"));
         let overrides: Vec<_> =
             set.iter().map(|s| raceway_core::scene::Override::parse(s).unwrap()).collect();
         let l = LoadedScene::from_file(Path::new(&path), &overrides).unwrap();
-        serde_json::json!({ "scene": serde_json::to_value(&l.table).unwrap(), "scene_file": path })
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("scene.toml"), toml::to_string(&l.table).unwrap()).unwrap();
+        (dir, serde_json::json!({ "scene_file": path }))
     }
 
     #[test]
     fn finds_the_disk_node_speeds_and_bearings() {
-        let s = summary_of("rotor-table2-ball-bearings.toml", &[]);
-        let info = SceneInfo::from_summary(Some(&s));
+        let (d, s) = run_of("rotor-table2-ball-bearings.toml", &[]);
+        let info = SceneInfo::from_run(d.path(), Some(&s));
         assert!(info.problems.is_empty(), "{:?}", info.problems);
         assert_eq!(info.rotor_candidates[0].node, "rotor.n5");
         assert_eq!(
@@ -285,24 +325,30 @@ mod tests {
         let names: Vec<_> =
             info.bearings.iter().map(|b| (b.name.as_str(), b.body.as_deref(), b.dynamic)).collect();
         assert_eq!(names, [("left", Some("rotor"), false), ("right", Some("rotor"), false)]);
-        let b =
-            first_bending(info.loaded.as_ref().unwrap(), 5400.0 * std::f64::consts::PI / 30.0, Some("rotor"))
+        let modes =
+            rotor_modes(info.loaded.as_ref().unwrap(), 5400.0 * std::f64::consts::PI / 30.0, Some("rotor"))
                 .unwrap();
+        let b = modes.bending.unwrap();
         assert!(b.frequency_hz > 50.0 && b.frequency_hz < 1000.0, "{b:?}");
     }
 
     #[test]
     fn a_rigid_shaft_with_a_dynamic_bearing() {
-        let s = summary_of("bearing-axial-preload.toml", &["simulation.duration=\"2 ms\""]);
-        let info = SceneInfo::from_summary(Some(&s));
+        let (d, s) = run_of("bearing-axial-preload.toml", &["simulation.duration=\"2 ms\""]);
+        let info = SceneInfo::from_run(d.path(), Some(&s));
         assert!(info.problems.is_empty(), "{:?}", info.problems);
         assert_eq!(info.rotor_candidates[0].node, "shaft.n0");
         assert!(info.bearings[0].dynamic);
         assert_eq!(info.bearings[0].geometry.ball_count, 12);
         // built for analysis the bearing is its Jones–Harris equivalent, and the shaft one node
-        let e = first_bending(info.loaded.as_ref().unwrap(), 1000.0, Some("shaft")).unwrap_err();
+        let e =
+            rotor_modes(info.loaded.as_ref().unwrap(), 1000.0, Some("shaft")).unwrap().bending.unwrap_err();
         assert!(e.contains("1 node(s)") && e.contains("no bending modes"), "{e}");
-        let none = SceneInfo::from_summary(None);
+        let none = SceneInfo::from_run(d.path(), None);
+        assert!(none.loaded.is_none() && !none.problems.is_empty());
+        let gone = tempfile::tempdir().unwrap();
+        let none = SceneInfo::from_run(gone.path(), Some(&s));
+        assert!(none.problems[0].contains("scene.toml"), "{:?}", none.problems);
         assert!(none.loaded.is_none() && !none.problems.is_empty());
     }
 

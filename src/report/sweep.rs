@@ -73,10 +73,10 @@ fn expected_orders(dir: &Path, json: &serde_json::Value) -> Vec<(String, f64)> {
     let first = json.get("cases").and_then(|c| c.as_array()).and_then(|cases| {
         cases.iter().find(|c| str_of(c, "status") == Some("completed")).and_then(|c| str_of(c, "dir"))
     });
-    let summary: Option<serde_json::Value> = first
-        .and_then(|d| std::fs::read_to_string(dir.join("cases").join(d).join("summary.json")).ok())
-        .and_then(|t| serde_json::from_str(&t).ok());
-    let info = super::scene::SceneInfo::from_summary(summary.as_ref());
+    let case = first.map(|d| dir.join("cases").join(d)).unwrap_or_default();
+    let summary: Option<serde_json::Value> =
+        std::fs::read_to_string(case.join("summary.json")).ok().and_then(|t| serde_json::from_str(&t).ok());
+    let info = super::scene::SceneInfo::from_run(&case, summary.as_ref());
     let several = info.bearings.len() > 1;
     for b in &info.bearings {
         let g = &b.geometry;

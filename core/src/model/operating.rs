@@ -26,7 +26,8 @@ impl OperatingRequest<'_> {
 }
 
 /// A component's answer: a JSON object for `--json` (its keys are the plugin's, `name` among
-/// them) and the readable text the command prints without `--json`.
+/// them), the readable text the command prints without `--json`, and the characteristic
+/// frequencies at this operating point that a spectrum should mark.
 #[derive(Clone, Debug)]
 pub struct OperatingReport {
     /// The component's name (what `--bearing NAME` selects).
@@ -35,4 +36,20 @@ pub struct OperatingReport {
     pub json: Value,
     /// The readable table, lines ending in `\n`.
     pub text: String,
+    /// Characteristic frequencies at this operating point (cage, element passes, ...).
+    pub frequencies: Vec<Frequency>,
+}
+
+/// A characteristic frequency a component declares at its operating point, for the lines of a
+/// spectrum (the run report marks those with `mark` and lists all).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frequency {
+    /// Short label, `f_VC` (the report adds the component's name where there are several).
+    pub label: String,
+    /// Frequency (Hz).
+    pub hz: f64,
+    /// What it is and where it comes from, one sentence fragment.
+    pub what: String,
+    /// Whether a spectrum marks it by default.
+    pub mark: bool,
 }

@@ -261,19 +261,23 @@ impl BallBearingComponent {
         let name = self.name.clone();
         if request.traction {
             let t = self.traction_equilibrium(speed).map_err(build_error)?;
-            return Ok(OperatingReport {
-                json: report::traction_json(&name, &t),
-                text: report::traction_text(&name, &t),
-                name,
-            });
+            let how = format!(
+                "of the traction equilibrium at {:.1} rpm (operating contact angles: inner {:.2}°, outer {:.2}°)",
+                speed * 30.0 / std::f64::consts::PI,
+                t.inner.contact_angle.to_degrees(),
+                t.outer.contact_angle.to_degrees()
+            );
+            let z = self.geometry().map_err(build_error)?.ball_count;
+            let frequencies = report::frequencies(z, speed, t.orbital_speed, &how);
+            let (json, text) = (report::traction_json(&name, &t), report::traction_text(&name, &t));
+            return Ok(OperatingReport { name, json, text, frequencies });
         }
         let jh = self.jones_harris().map_err(build_error)?;
         let op = self.operating(speed).map_err(build_error)?;
         let s = jh.solve(&op).map_err(|e| BuildError::at("", format!("bearing `{name}`: {e}")))?;
-        Ok(OperatingReport {
-            json: report::bearing_json(&name, &s),
-            text: report::table_text(&name, &s),
-            name,
-        })
+        let how = report::operating_angles(&s);
+        let frequencies = report::frequencies(s.balls.len(), speed, s.cage_speed, &how);
+        let (json, text) = (report::bearing_json(&name, &s), report::table_text(&name, &s));
+        Ok(OperatingReport { name, json, text, frequencies })
     }
 }

@@ -19,6 +19,7 @@
 
 use crate::QuasiStaticSolution;
 use crate::traction_equilibrium::{TractionContact, TractionEquilibrium};
+use raceway_core::model::Frequency;
 use serde_json::{Value, json};
 
 /// `writeln!` into a `String` (which cannot fail).
@@ -171,4 +172,40 @@ pub(super) fn traction_text(name: &str, t: &TractionEquilibrium) -> String {
         );
     }
     out
+}
+
+/// The characteristic frequencies at an operating point whose cage (orbit) speed is `cage`
+/// (rad/s) with the inner ring at `shaft` (rad/s) and the outer ring fixed: the cage frequency
+/// f_c, the varying-compliance (and outer ball-pass) frequency Z f_c, marked, and the inner
+/// ball-pass frequency Z (f_s − f_c). The cage speed is the solution's, so the contact angles
+/// are the operating ones, not the free one. `how` ends each description.
+pub(super) fn frequencies(z: usize, shaft: f64, cage: f64, how: &str) -> Vec<Frequency> {
+    let tau = std::f64::consts::TAU;
+    let (f_s, f_c, z) = (shaft / tau, cage / tau, z as f64);
+    let f = |label: &str, hz: f64, what: &str, mark: bool| Frequency {
+        label: label.into(),
+        hz,
+        what: format!("{what} {how}"),
+        mark,
+    };
+    vec![
+        f("f_c", f_c, "cage frequency", false),
+        f("f_VC", z * f_c, "varying-compliance frequency Z f_c", true),
+        f("BPFI", z * (f_s - f_c), "ball-pass frequency of the inner race Z (f_s − f_c)", false),
+    ]
+}
+
+/// The operating contact angles of a solution, for the frequencies' descriptions.
+pub(super) fn operating_angles(s: &QuasiStaticSolution) -> String {
+    let range = |a: &dyn Fn(&crate::quasistatic::BallSolution) -> f64| {
+        let v: Vec<f64> = s.balls.iter().map(|b| a(b).to_degrees()).collect();
+        let (lo, hi) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(*x), h.max(*x)));
+        if hi - lo < 0.005 { format!("{lo:.2}°") } else { format!("{lo:.2}–{hi:.2}°") }
+    };
+    format!(
+        "of the Jones–Harris solution at {:.1} rpm (operating contact angles: inner {}, outer {})",
+        s.shaft_speed * 30.0 / std::f64::consts::PI,
+        range(&|b| b.contact_angle_inner),
+        range(&|b| b.contact_angle_outer)
+    )
 }
