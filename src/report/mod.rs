@@ -11,9 +11,11 @@
 //! - **spectra** (Hann, mean removed) of the lateral displacement, of each bearing's outer-race
 //!   force `<bearing>.outer_race.force.y` (or a spring bearing's `<bearing>.force.y`) and of the
 //!   axial displacement, with the expected lines marked: 1× and 2× the shaft speed, each
-//!   bearing's varying-compliance frequency f_VC = Z f_c, f_c = (f_s/2)(1 − D cos α0 / d_m) at
-//!   its free contact angle α0 (physics-notes §7), and the first bending frequency of a modal
-//!   analysis of the scene at the shaft speed when the analysis accepts the scene;
+//!   bearing's characteristic frequencies at its operating point as its component declares
+//!   them (`Component::operating_point`: for the ball bearing f_c, f_VC = Z f_c and BPFI from
+//!   the Jones–Harris cage speed, so at the operating contact angles, f_VC marked), and the
+//!   first lateral pair (backward and forward whirl) and the first bending mode (its forward
+//!   member) of a modal analysis of the scene at the shaft speed when the analysis accepts it;
 //! - **balls** of each dynamic bearing: inner and outer contact angles and slip speeds of ball 0
 //!   against time, with their envelope (min … max) over the balls;
 //! - **cage** of each dynamic bearing: the orbit of its centre and its speed minus the mean.
