@@ -6,8 +6,9 @@ use std::path::PathBuf;
 
 /// Write DIR/report.html with PNG plots in DIR/report/: run facts, rotor orbit and time traces,
 /// spectra of the lateral and axial displacement and of the bearing force with the expected
-/// lines marked (1×, 2×, each bearing's f_VC = Z f_c at its operating contact angles, the first lateral pair and bending frequency), ball contact
-/// angles and slip speeds, cage orbit and speed. Sections whose channels the run did not record
+/// lines marked (1×, 2×, each bearing's f_VC = Z f_c at its operating contact angles, the
+/// first lateral pair and bending frequency), ball contact angles and slip speeds, cage orbit
+/// and speed. Sections whose channels the run did not record
 /// are listed as absent.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ReportArgs {
