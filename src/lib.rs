@@ -6,6 +6,7 @@
 
 pub use raceway_bearing as bearing;
 pub use raceway_core as core;
+pub use raceway_roller as roller;
 pub use raceway_tribology as tribology;
 
 pub mod cli;

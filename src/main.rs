@@ -2,6 +2,7 @@
 
 // Name every plugin crate so typetag registers their types in this binary.
 use raceway_bearing as _;
+use raceway_roller as _;
 use raceway_tribology as _;
 
 fn main() -> std::process::ExitCode {

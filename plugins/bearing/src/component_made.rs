@@ -1,5 +1,6 @@
 //! Serde for the elements only a bearing component makes (`ball_bearing_spring`,
-//! `ball_race_contact`, `ball_pocket_contact`, `cage_land_contact`, `ball_bearing_quasistatic`).
+//! `ball_race_contact`, `ball_pocket_contact`, `cage_land_contact`, `ball_bearing_quasistatic`;
+//! the roller plugin's `roller_bearing_spring` uses it too, naming its own component).
 //!
 //! The engine's `ForceElement` is a typetag trait, so every element must be serde. These are
 //! built already bound from the component's prepared bearing (`Arc`) and its bodies, which a
@@ -7,9 +8,14 @@
 //! one under `[[element]]` is told to write the bearing component instead.
 
 /// `Serialize` (`{ name }`) and a refusing `Deserialize` for a component-made element with a
-/// `name` field; `$what` says which component table makes it.
+/// `name` field; `$what` says which component table makes it (`$component`, default
+/// `angular_contact_ball_bearing`).
+#[macro_export]
 macro_rules! component_made_serde {
     ($ty:ty, $tag:literal, $what:literal) => {
+        $crate::component_made_serde!($ty, $tag, "angular_contact_ball_bearing", $what);
+    };
+    ($ty:ty, $tag:literal, $component:literal, $what:literal) => {
         impl serde::Serialize for $ty {
             fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
                 use serde::ser::SerializeStruct;
@@ -23,7 +29,9 @@ macro_rules! component_made_serde {
                 Err(serde::de::Error::custom(concat!(
                     "`",
                     $tag,
-                    "` is made by an `angular_contact_ball_bearing` component ",
+                    "` is made by an `",
+                    $component,
+                    "` component ",
                     $what,
                     ", not written by hand: list the bearing under [[component]]"
                 )))

@@ -15,7 +15,7 @@
 //!   BPFI = (Z f_s/2)(1 + γ), ball spin BSF = (d_m/2D) f_s (1 − γ²), γ = D cos α/d_m.
 
 use raceway_core::fem::material::{Material, MaterialSpec};
-use raceway_core::units::{Angle, Density, Length, PressureViscosity, Viscosity};
+use raceway_core::units::{Angle, Length};
 use raceway_tribology::hertz::{HertzMethod, PointContact, effective_modulus};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -82,27 +82,8 @@ pub struct CageSpec {
     pub material: Option<MaterialSpec>,
 }
 
-/// The lubricant (physics-notes §8 defaults: the paper's Table-2 oil).
-#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LubricantSpec {
-    /// Dynamic viscosity η0 at ambient pressure.
-    pub viscosity: Viscosity,
-    /// Pressure–viscosity coefficient α_p.
-    pub pressure_viscosity: PressureViscosity,
-    /// Density.
-    pub density: Density,
-}
-
-impl Default for LubricantSpec {
-    fn default() -> Self {
-        LubricantSpec {
-            viscosity: Viscosity::si(0.033),
-            pressure_viscosity: PressureViscosity::si(1.28e-8),
-            density: Density::si(980.0),
-        }
-    }
-}
+/// The lubricant (moved to `raceway_tribology::lubricant`, shared with the roller bearing).
+pub use raceway_tribology::lubricant::LubricantSpec;
 
 /// Derived cage data.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -322,16 +303,7 @@ impl BearingGeometry {
         let ball_material = material("ball_material", ball_material)?;
         let race_material = material("race_material", race_material)?;
         let lubricant = lubricant.unwrap_or_default();
-        for (key, v) in [
-            ("lubricant.viscosity", lubricant.viscosity.value()),
-            ("lubricant.density", lubricant.density.value()),
-        ] {
-            positive(key, v)?;
-        }
-        let pv = lubricant.pressure_viscosity.value();
-        if pv.is_nan() || pv < 0.0 {
-            return Err(err("lubricant.pressure_viscosity", "must not be negative"));
-        }
+        lubricant.check().map_err(|(key, m)| err(key, m))?;
         let cage = match cage {
             None => None,
             Some(c) => Some(Self::check_cage(c, z, d, dm)?),

@@ -57,7 +57,7 @@ component_made_serde!(BallBearingSpring, "ball_bearing_spring", "without a `dyna
 
 /// A body of the structure built so far by name, with the valid names in the error (as the
 /// engine's `Resolver::body`).
-fn find_body(s: &Structure, key: &str, name: &str) -> Result<BodyRef, BuildError> {
+pub fn find_body(s: &Structure, key: &str, name: &str) -> Result<BodyRef, BuildError> {
     s.find(name).ok_or_else(|| {
         let names = s.body_names();
         let shown: Vec<_> = names.iter().take(12).map(|n| format!("`{n}`")).collect();

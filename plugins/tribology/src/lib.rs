@@ -10,6 +10,11 @@
 //! - [`hydro`]: cage hydrodynamics, the Brewe–Hamrock ball–pocket force
 //!   ([`hydro::PocketHydrodynamics`], notes §5.1) and the short journal bearing of the guide land
 //!   ([`hydro::LandHydrodynamics`], closed-form π-film and numerical integration, notes §5.2).
+//! - [`line_ehl`]: line-contact (roller) EHL film, Dowson–Higginson and Pan–Hamrock
+//!   (physics-notes-2 §2), behind the [`line_ehl::LineFilmThickness`] trait.
+//! - [`slices`]: a roller's line contact cut into slices (laminae, physics-notes-2 §1.3): the
+//!   Palmgren slice law, roller crown profiles (§1.6).
+//! - [`lubricant`]: the lubricant table every bearing plugin reads.
 //! - [`quantities`]: unit kinds the laws need beyond `raceway_core::units` (1/Pa, s²/m²).
 //!
 //! Every law is a `#[typetag::serde(tag = "type")]` trait object, so a scene names it by its
@@ -19,5 +24,8 @@
 pub mod ehl;
 pub mod hertz;
 pub mod hydro;
+pub mod line_ehl;
+pub mod lubricant;
 pub mod quantities;
+pub mod slices;
 pub mod traction;

@@ -1,0 +1,218 @@
+//! The scene component `cylindrical_roller_bearing`.
+//!
+//! ```toml
+//! [[component]]
+//! type = "cylindrical_roller_bearing"
+//! name = "rear"
+//! node = "rotor.n9"              # inner ring; without it the component only describes the bearing
+//! design = "NU"                  # NU (default), N, NJ, NUP
+//! geometry = { roller_count = 15, roller_diameter = "10 mm", roller_length = "10 mm",
+//!              pitch_diameter = "70 mm", diametral_clearance = "25 um",
+//!              profile = { type = "lundberg", design_load = "1200 N" } }
+//! quasistatic = { load = { radial_y = "5000 N" }, speed = "6000 rpm" }
+//! ```
+//!
+//! For every build purpose the component adds the spring element
+//! [`crate::spring_element::RollerBearingSpring`] on its node: the quasi-static model is the
+//! bearing's force law in time runs and in the linear analyses (there is no dynamic roller
+//! bearing yet). The `quasistatic` table is the operating point of `raceway quasistatic` (loads
+//! and/or displacements as for the ball bearing, [`raceway_bearing::component::RingLoad`] and
+//! [`raceway_bearing::component::RingDisplacement`], a speed, the centrifugal force on or off).
+//! `film` is the line-contact EHL law of the reported film (default Dowson–Higginson, 1968 form).
+
+use crate::geometry::{CageSpec, Design, RollerGeometry, RollerGeometrySpec};
+use crate::model::RollerModel;
+use crate::solve::{RollerSolution, SolveError};
+use crate::spring_element::{RollerBearingSpring, RollerSpringOptions};
+use raceway_bearing::ThrustDirection;
+use raceway_bearing::component::{RingDisplacement, RingLoad};
+use raceway_bearing::geometry::GeometryError;
+use raceway_bearing::quasistatic::{Operating, RingDof};
+use raceway_core::fem::material::MaterialSpec;
+use raceway_core::model::{BuildError, Component, ModelBuilder};
+use raceway_core::units::AngularVelocity;
+use raceway_tribology::line_ehl::{DowsonHigginson, LineFilm, LineFilmInput, LineFilmThickness};
+use raceway_tribology::lubricant::LubricantSpec;
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+fn yes() -> bool {
+    true
+}
+
+/// Operating point of the quasi-static model.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RollerQuasiStaticSpec {
+    /// Loads on the inner ring.
+    #[serde(default)]
+    pub load: RingLoad,
+    /// Prescribed inner-ring displacements.
+    #[serde(default)]
+    pub displacement: RingDisplacement,
+    /// Inner-ring speed (default: the host node's speed, else 0).
+    #[serde(default)]
+    pub speed: Option<AngularVelocity>,
+    /// Include the rollers' centrifugal force on the outer contacts (default true).
+    #[serde(default = "yes")]
+    pub centrifugal: bool,
+}
+
+impl Default for RollerQuasiStaticSpec {
+    fn default() -> Self {
+        RollerQuasiStaticSpec {
+            load: RingLoad::default(),
+            displacement: RingDisplacement::default(),
+            speed: None,
+            centrifugal: true,
+        }
+    }
+}
+
+/// A cylindrical roller bearing in a scene.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RollerBearingComponent {
+    /// Unique name (also the spring element's name).
+    pub name: String,
+    /// Rotor node carrying the inner ring, `body.node`.
+    #[serde(default)]
+    pub node: Option<String>,
+    /// Flange arrangement: "NU" (default), "N", "NJ", "NUP".
+    #[serde(default)]
+    pub design: Design,
+    /// Thrust carried by an NJ bearing's single inner flange: "+x" (default) or "-x".
+    #[serde(default)]
+    pub thrust_direction: ThrustDirection,
+    /// Rolling geometry, profile, flanges, roller ends.
+    pub geometry: RollerGeometrySpec,
+    /// Cage.
+    #[serde(default)]
+    pub cage: Option<CageSpec>,
+    /// Roller material (default steel 208 GPa, 0.3, 7800 kg/m³).
+    #[serde(default)]
+    pub roller_material: Option<MaterialSpec>,
+    /// Ring material (default the same steel).
+    #[serde(default)]
+    pub race_material: Option<MaterialSpec>,
+    /// Lubricant (default the Table-2 oil).
+    #[serde(default)]
+    pub lubricant: Option<LubricantSpec>,
+    /// Line-contact film law (default `dowson_higginson`).
+    #[serde(default)]
+    pub film: Option<Box<dyn LineFilmThickness>>,
+    /// Spring-element options.
+    #[serde(default)]
+    pub spring: RollerSpringOptions,
+    /// Quasi-static operating point.
+    #[serde(default)]
+    pub quasistatic: RollerQuasiStaticSpec,
+}
+
+fn build_error(e: GeometryError) -> BuildError {
+    BuildError::at(&e.key, e.message)
+}
+
+impl RollerBearingComponent {
+    /// The checked geometry.
+    pub fn geometry(&self) -> Result<RollerGeometry, GeometryError> {
+        RollerGeometry::new(
+            self.design,
+            &self.geometry,
+            self.cage.as_ref(),
+            self.roller_material.as_ref(),
+            self.race_material.as_ref(),
+            self.lubricant,
+        )
+    }
+
+    /// The quasi-static model.
+    pub fn model(&self) -> Result<RollerModel, GeometryError> {
+        Ok(RollerModel::new(self.geometry()?, self.thrust_direction.sense(), self.quasistatic.centrifugal))
+    }
+
+    /// The operating point at inner-ring speed `speed` (rad/s); a DOF given both a load and a
+    /// displacement is an error naming the load's key.
+    pub fn operating(&self, speed: f64) -> Result<Operating, GeometryError> {
+        let (l, d) = (&self.quasistatic.load, &self.quasistatic.displacement);
+        let given = [
+            ("axial", l.axial.map(|v| v.value()), d.axial.map(|v| v.value())),
+            ("radial_y", l.radial_y.map(|v| v.value()), d.radial_y.map(|v| v.value())),
+            ("radial_z", l.radial_z.map(|v| v.value()), d.radial_z.map(|v| v.value())),
+            ("moment_y", l.moment_y.map(|v| v.value()), d.tilt_y.map(|v| v.value())),
+            ("moment_z", l.moment_z.map(|v| v.value()), d.tilt_z.map(|v| v.value())),
+        ];
+        let mut dofs = [RingDof::Force(0.0); 5];
+        for (dof, (key, load, disp)) in dofs.iter_mut().zip(given) {
+            *dof = match (load, disp) {
+                (Some(_), Some(_)) => {
+                    return Err(GeometryError {
+                        key: format!("quasistatic.load.{key}"),
+                        message: "this DOF has both a load and a prescribed displacement: give one".into(),
+                    });
+                }
+                (_, Some(x)) => RingDof::Displacement(x),
+                (f, None) => RingDof::Force(f.unwrap_or(0.0)),
+            };
+        }
+        if !speed.is_finite() {
+            return Err(GeometryError { key: "quasistatic.speed".into(), message: "must be finite".into() });
+        }
+        Ok(Operating { speed, dofs })
+    }
+
+    /// The quasi-static solution at inner-ring speed `speed` (rad/s).
+    pub fn solve(&self, speed: f64) -> Result<RollerSolution, RollerError> {
+        let model = self.model().map_err(RollerError::Scene)?;
+        let op = self.operating(speed).map_err(RollerError::Scene)?;
+        model.solve(&op).map_err(RollerError::Solve)
+    }
+
+    /// Inner-contact film of a roller carrying `load` (N) at shaft speed `speed`, with the
+    /// component's film law over the mean load per length Q/l.
+    pub fn film_inner(&self, g: &RollerGeometry, load: f64, speed: f64) -> LineFilm {
+        let input = LineFilmInput {
+            rx: g.rolling_radii.0,
+            e_prime: g.e_prime,
+            load_per_length: load / g.roller_length,
+            entrainment_speed: g.entrainment_speed(speed),
+            viscosity: g.lubricant.viscosity.value(),
+            pressure_viscosity: g.lubricant.pressure_viscosity.value(),
+        };
+        match &self.film {
+            Some(f) => f.thickness(&input),
+            None => DowsonHigginson::default().thickness(&input),
+        }
+    }
+}
+
+/// A failure of the quasi-static solution: a scene error (key) or the solve itself.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RollerError {
+    /// An error in the component's table.
+    Scene(GeometryError),
+    /// The equilibrium failed.
+    Solve(SolveError),
+}
+
+impl std::fmt::Display for RollerError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RollerError::Scene(e) => write!(f, "{e}"),
+            RollerError::Solve(e) => write!(f, "{e}"),
+        }
+    }
+}
+impl std::error::Error for RollerError {}
+
+#[typetag::serde(name = "cylindrical_roller_bearing")]
+impl Component for RollerBearingComponent {
+    fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
+        let model = self.model().map_err(build_error)?;
+        self.operating(0.0).map_err(build_error)?;
+        let Some(node) = &self.node else { return Ok(()) };
+        let spring = RollerBearingSpring::new(self.name.clone(), node, self.spring, Arc::new(model), b)?;
+        b.add_element(Box::new(spring));
+        Ok(())
+    }
+}
