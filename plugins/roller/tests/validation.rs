@@ -311,3 +311,91 @@ fn crowned_and_logarithmic_rollers_under_tilt() {
         assert!((s - 0.962).abs() < 0.003, "{s}");
     }
 }
+
+const FLANGED: &str = r#"
+[geometry.flange]
+angle = "4 deg"
+rib_height = "2.5 mm"
+[geometry.roller_end]
+shape = "spherical"
+radius = "50 mm"
+"#;
+
+#[test]
+fn flange_contact_geometry_and_thrust() {
+    // notes-2 §1.7 test vector: CRB-70 inner flange, R_e = 50 mm, φ_f = 4°: h_c 1.512 mm,
+    // r_c 31.512 mm, Hertz K 3.320e10 N/m^1.5
+    let text = format!(
+        "name = \"nj\"\ndesign = \"NJ\"\n[geometry]\nroller_count = 15\nroller_diameter = \"10 mm\"\nroller_length = \"10 mm\"\npitch_diameter = \"70 mm\"\ndiametral_clearance = \"0 um\"\n{FLANGED}"
+    );
+    let c: RollerBearingComponent = toml::from_str(&text).unwrap();
+    let model = c.model().unwrap();
+    let f = model.geometry.flange.unwrap();
+    assert!((f.height_inner * 1e3 - 1.512).abs() < 5e-4 && (f.radius_inner * 1e3 - 31.512).abs() < 5e-4);
+    assert!(rel(f.k_inner, 3.320e10) < 2e-3, "{:e}", f.k_inner);
+    // thrust +x with a radial load: every roller's flange shares it, u_x positive
+    let op = Operating {
+        speed: 0.0,
+        dofs: [
+            RingDof::Force(1500.0),
+            RingDof::Force(6000.0),
+            RingDof::Force(0.0),
+            RingDof::Force(0.0),
+            RingDof::Force(0.0),
+        ],
+    };
+    let s = model.solve(&op).unwrap();
+    let total: f64 = s.rollers.iter().map(|r| r.flange_load).sum();
+    println!(
+        "NJ 1500 N thrust: u_x {:.4} µm, flange loads {:.3} N each, Σ {total:.3} N",
+        s.ring_displacement[0] * 1e6,
+        s.rollers[0].flange_load
+    );
+    assert!(s.ring_displacement[0] > 0.0);
+    assert!(rel(total * 4f64.to_radians().cos(), 1500.0) < 1e-9);
+    // per roller: the series Hertz law along the flange normal
+    let d = s.ring_displacement[0] * 4f64.to_radians().cos();
+    assert!(rel(s.rollers[3].flange_load, f.k_series * d.powf(1.5)) < 1e-9);
+    let fd = fd_stiffness(&model, &s.ring_displacement, 0.0, [1e-10, 1e-9, 1e-9, 1e-8, 1e-8]);
+    assert!(rel(fd[0][0], s.stiffness[0][0]) < 1e-6, "{} vs {}", s.stiffness[0][0], fd[0][0]);
+    // thrust the other way: an NJ bearing refuses nothing but carries nothing (−x is free) —
+    // the solver reports that it cannot find an equilibrium
+    let op =
+        Operating { dofs: [RingDof::Force(-1500.0), op.dofs[1], op.dofs[2], op.dofs[3], op.dofs[4]], ..op };
+    assert!(model.solve(&op).is_err());
+    // NU refuses any thrust
+    let nu = crb70(0.0, r#"{ type = "flat" }"#, "");
+    let e = nu.model().unwrap().solve(&op).unwrap_err();
+    assert!(e.0.contains("no flange"), "{e}");
+}
+
+#[test]
+fn invalid_geometry_names_the_key() {
+    use raceway_core::scene::LoadedScene;
+    let scene = |table: &str| {
+        let text = format!(
+            "name = \"t\"\n[simulation]\nduration = \"0.01 s\"\n[output]\nrate = \"1 kHz\"\n[[component]]\ntype = \"rigid_shaft\"\nname = \"rotor\"\nmass = \"1 kg\"\npolar_inertia = \"1e-3 kg m^2\"\ndiametral_inertia = \"1e-3 kg m^2\"\nspeed = \"0 rpm\"\n[[component]]\ntype = \"cylindrical_roller_bearing\"\nname = \"crb\"\nnode = \"rotor.n0\"\n{table}"
+        );
+        match LoadedScene::from_str(&text, "t.toml", std::path::PathBuf::new(), &[]) {
+            Err(e) => e,
+            Ok(s) => s.build().expect_err("expected an error"),
+        }
+    };
+    let good = "[component.geometry]\nroller_count = 15\nroller_diameter = \"10 mm\"\nroller_length = \"10 mm\"\npitch_diameter = \"70 mm\"\ndiametral_clearance = \"25 um\"\n";
+    for (from, to, key) in [
+        ("roller_count = 15", "roller_count = 2", "component[1].geometry.roller_count"),
+        ("roller_count = 15", "roller_count = 40", "component[1].geometry.roller_count"),
+        ("\"10 mm\"\nroller_length", "\"80 mm\"\nroller_length", "component[1].geometry.roller_diameter"),
+        (
+            "\"25 um\"",
+            "\"25 um\"\nprofile = { type = \"circular\", drop = \"10 um\", crowned_length = \"6 mm\" }",
+            "component[1].geometry.profile.crowned_length",
+        ),
+        ("\"25 um\"", "\"25 um\"\nslices = 0", "component[1].geometry.slices"),
+        ("[component.geometry]", "design = \"NJ\"\n[component.geometry]", "component[1].geometry.flange"),
+    ] {
+        let e = scene(&good.replacen(from, to, 1));
+        assert_eq!(e.key, key, "{e}");
+        assert!(e.line.is_some(), "{e}");
+    }
+}
