@@ -29,7 +29,7 @@ use raceway_bearing::component::{RingDisplacement, RingLoad};
 use raceway_bearing::geometry::GeometryError;
 use raceway_bearing::quasistatic::{Operating, RingDof};
 use raceway_core::fem::material::MaterialSpec;
-use raceway_core::model::{BuildError, Component, ModelBuilder};
+use raceway_core::model::{BuildError, Component, ModelBuilder, OperatingReport, OperatingRequest};
 use raceway_core::units::AngularVelocity;
 use raceway_tribology::line_ehl::{DowsonHigginson, LineFilm, LineFilmInput, LineFilmThickness};
 use raceway_tribology::lubricant::LubricantSpec;
@@ -214,5 +214,40 @@ impl Component for RollerBearingComponent {
         let spring = RollerBearingSpring::new(self.name.clone(), node, self.spring, Arc::new(model), b)?;
         b.add_element(Box::new(spring));
         Ok(())
+    }
+
+    fn name(&self) -> Option<&str> {
+        Some(&self.name)
+    }
+
+    fn operating_point(&self, request: &OperatingRequest<'_>) -> Option<Result<OperatingReport, BuildError>> {
+        Some(self.operating_report(request))
+    }
+}
+
+impl RollerBearingComponent {
+    /// The quasi-static solution at the request's speed (`--speed`, else `quasistatic.speed`,
+    /// else the node's speed, else 0) as JSON and table ([`crate::output`]).
+    fn operating_report(&self, request: &OperatingRequest<'_>) -> Result<OperatingReport, BuildError> {
+        if request.traction {
+            return Err(BuildError::at(
+                "",
+                format!(
+                    "bearing `{}`: a cylindrical roller bearing has no traction equilibrium (`--traction` is the dynamic ball bearing's)",
+                    self.name
+                ),
+            ));
+        }
+        let speed = request.speed_for(self.quasistatic.speed.map(|s| s.value()), self.node.as_deref());
+        let g = self.geometry().map_err(build_error)?;
+        let s = self.solve(speed).map_err(|e| match e {
+            RollerError::Scene(e) => build_error(e),
+            RollerError::Solve(e) => BuildError::at("", format!("bearing `{}`: {e}", self.name)),
+        })?;
+        Ok(OperatingReport {
+            name: self.name.clone(),
+            json: self.solution_json(&g, &s),
+            text: self.solution_table(&g, &s),
+        })
     }
 }
