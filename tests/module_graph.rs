@@ -12,7 +12,8 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// The crates checked, by their `src/` folder.
-const CRATES: [&str; 4] = ["core/src", "plugins/tribology/src", "plugins/bearing/src", "src"];
+const CRATES: [&str; 5] =
+    ["core/src", "plugins/tribology/src", "plugins/bearing/src", "plugins/roller/src", "src"];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let mut entries: Vec<_> = fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();

@@ -222,8 +222,8 @@ impl RollerModel {
                     let sq = d.sqrt();
                     let qf = f.k_series * d * sq;
                     r.flange_load += qf;
-                    for k in 0..5 {
-                        out.force[k] -= qf * sense * cphi * ge[k];
+                    for (fk, gk) in out.force.iter_mut().zip(ge) {
+                        *fk -= qf * sense * cphi * gk;
                     }
                     if stiffness {
                         let kf = 1.5 * f.k_series * sq * cphi * cphi;

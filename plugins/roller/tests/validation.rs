@@ -207,14 +207,14 @@ fn tangent_stiffness_equals_central_differences() {
         assert!(rel(fd[1][1], kyy) < 1e-6, "K_yy {} vs {}", kyy, fd[1][1]);
         assert!(rel(fd[2][2], s.stiffness[2][2]) < 1e-6);
         // every entry, relative to its row's and column's scale
-        for i in 1..5 {
-            for j in 1..5 {
+        for (i, row) in fd.iter().enumerate().skip(1) {
+            for (j, fij) in row.iter().enumerate().skip(1) {
                 let scale = (s.stiffness[i][i] * s.stiffness[j][j]).sqrt();
                 assert!(
-                    (fd[i][j] - s.stiffness[i][j]).abs() < 1e-6 * scale,
+                    (fij - s.stiffness[i][j]).abs() < 1e-6 * scale,
                     "K[{i}][{j}] {} vs {}",
                     s.stiffness[i][j],
-                    fd[i][j]
+                    fij
                 );
             }
         }
@@ -254,7 +254,8 @@ fn crowned_and_logarithmic_rollers_under_tilt() {
     let lund = move |x: f64| -a_log * (1.0 - (2.0 * x / 0.01).powi(2)).ln();
     let jg = move |x: f64| -a_log * (1.0 - (1.0 - 0.3033 * b / 0.005) * (2.0 * x / 0.01).powi(2)).ln();
     // (profile table, independent drop, notes: tilt 0 δ µm and q_max/q_mean; 1 mrad δ, ratio, moment N m)
-    let cases: [(&str, &dyn Fn(f64) -> f64, [f64; 5]); 4] = [
+    type Case<'a> = (&'a str, &'a dyn Fn(f64) -> f64, [f64; 5]);
+    let cases: [Case; 4] = [
         (r#"{ type = "flat" }"#, &|_| 0.0, [7.19, 1.00, 7.12, 1.76, -1.534]),
         (
             r#"{ type = "circular", drop = "10 um", crowned_length = "2 mm" }"#,

@@ -55,7 +55,7 @@ impl LineFilmInput {
         self.e_prime * (w / (2.0 * std::f64::consts::PI)).sqrt()
     }
     fn unloaded(&self) -> bool {
-        !(self.load_per_length > 0.0) || self.entrainment_speed == 0.0
+        self.load_per_length.is_nan() || self.load_per_length <= 0.0 || self.entrainment_speed == 0.0
     }
 }
 

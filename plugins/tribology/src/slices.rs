@@ -124,7 +124,7 @@ impl RollerProfile {
                     }
                     _ => 1.0,
                 };
-                if !(c > 0.0) {
+                if c.is_nan() || c <= 0.0 {
                     return Err((
                         "design_load",
                         "the Hertz half-width at this load exceeds the roller: lower it".into(),
