@@ -186,6 +186,47 @@ fn positive(key: &str, v: f64) -> Result<f64, GeometryError> {
     }
 }
 
+/// The ring of rolling elements of a bearing checked, shared by every bearing plugin: 3 to 1000
+/// elements, diameter and pitch diameter positive, the element smaller than the pitch diameter and
+/// no overlap of neighbours on the pitch circle (chord ≥ D). `noun` is "ball" or "roller"; the keys
+/// are `geometry.{noun}_count`, `geometry.{noun}_diameter` and `geometry.pitch_diameter`.
+/// Returns (D, d_m).
+pub fn check_element_ring(noun: &str, z: usize, d: f64, dm: f64) -> Result<(f64, f64), GeometryError> {
+    let count_key = format!("geometry.{noun}_count");
+    if z < 3 {
+        return Err(err(&count_key, format!("a bearing needs at least 3 {noun}s, found {z}")));
+    }
+    if z > 1000 {
+        return Err(err(&count_key, format!("{z} {noun}s is not a bearing: at most 1000")));
+    }
+    let d = positive(&format!("geometry.{noun}_diameter"), d)?;
+    let dm = positive("geometry.pitch_diameter", dm)?;
+    if d >= dm {
+        return Err(err(
+            &format!("geometry.{noun}_diameter"),
+            format!(
+                "the {noun} ({:.4} mm) does not fit the annulus: it must be smaller than the pitch diameter ({:.4} mm)",
+                d * 1e3,
+                dm * 1e3
+            ),
+        ));
+    }
+    // Elements must not overlap around the pitch circle: chord between neighbours ≥ D.
+    let chord = dm * (PI / z as f64).sin();
+    if chord <= d {
+        return Err(err(
+            &count_key,
+            format!(
+                "{z} {noun}s of {:.4} mm do not fit on a {:.4} mm pitch circle (neighbour spacing {:.4} mm): use fewer or smaller {noun}s",
+                d * 1e3,
+                dm * 1e3,
+                chord * 1e3
+            ),
+        ));
+    }
+    Ok((d, dm))
+}
+
 impl BearingGeometry {
     /// Check and derive a bearing from its scene description. `cage` and `lubricant` are
     /// optional; materials default to the paper's Table-2 steel (notes §8).
@@ -198,37 +239,7 @@ impl BearingGeometry {
         hertz: HertzMethod,
     ) -> Result<Self, GeometryError> {
         let z = spec.ball_count;
-        if z < 3 {
-            return Err(err("geometry.ball_count", format!("a bearing needs at least 3 balls, found {z}")));
-        }
-        if z > 1000 {
-            return Err(err("geometry.ball_count", format!("{z} balls is not a bearing: at most 1000")));
-        }
-        let d = positive("geometry.ball_diameter", spec.ball_diameter.value())?;
-        let dm = positive("geometry.pitch_diameter", spec.pitch_diameter.value())?;
-        if d >= dm {
-            return Err(err(
-                "geometry.ball_diameter",
-                format!(
-                    "the ball ({:.4} mm) does not fit the annulus: it must be smaller than the pitch diameter ({:.4} mm)",
-                    d * 1e3,
-                    dm * 1e3
-                ),
-            ));
-        }
-        // Balls must not overlap around the pitch circle: chord between neighbours ≥ D.
-        let chord = dm * (PI / z as f64).sin();
-        if chord <= d {
-            return Err(err(
-                "geometry.ball_count",
-                format!(
-                    "{z} balls of {:.4} mm do not fit on a {:.4} mm pitch circle (neighbour spacing {:.4} mm): use fewer or smaller balls",
-                    d * 1e3,
-                    dm * 1e3,
-                    chord * 1e3
-                ),
-            ));
-        }
+        let (d, dm) = check_element_ring("ball", z, spec.ball_diameter.value(), spec.pitch_diameter.value())?;
         let (fi, fo) = (spec.inner_conformity, spec.outer_conformity);
         for (key, f) in [("geometry.inner_conformity", fi), ("geometry.outer_conformity", fo)] {
             if !(f > 0.5 && f.is_finite()) {

@@ -66,6 +66,28 @@ pub fn find_body(s: &Structure, key: &str, name: &str) -> Result<BodyRef, BuildE
     })
 }
 
+/// The speed a spring bearing on `node` reads (its cage, its centrifugal force): the scene's
+/// `spring.speed` registered with the builder, else the node's body speed; varying compliance
+/// without either is an error at `spring.varying_compliance`. Shared by the roller plugin.
+pub fn spring_speed(
+    b: &mut ModelBuilder,
+    node: BodyRef,
+    speed: Option<SpeedProfile>,
+    varying_compliance: bool,
+) -> Result<Option<usize>, BuildError> {
+    let speed = match (speed, b.structure().speed_of(node)) {
+        (Some(p), _) => Some(b.add_speed(p)),
+        (None, s) => s,
+    };
+    if varying_compliance && speed.is_none() {
+        return Err(BuildError::at(
+            "spring.varying_compliance",
+            "varying compliance needs a speed: give `spring.speed` or a spinning host body",
+        ));
+    }
+    Ok(speed)
+}
+
 impl BallBearingSpring {
     /// The spring of `bearing` on the node named `node` (key `node` of the component table),
     /// bound now: the node must exist, and a `spring.speed` is registered with the builder.
@@ -96,16 +118,7 @@ impl BallBearingSpring {
                 ),
             ));
         }
-        let speed = match (spring.speed, b.structure().speed_of(node_ref)) {
-            (Some(p), _) => Some(b.add_speed(p)),
-            (None, s) => s,
-        };
-        if spring.varying_compliance && speed.is_none() {
-            return Err(BuildError::at(
-                "spring.varying_compliance",
-                "varying compliance needs a speed: give `spring.speed` or a spinning host body",
-            ));
-        }
+        let speed = spring_speed(b, node_ref, spring.speed, spring.varying_compliance)?;
         if let Some(c) = spring.damping
             && (c.value().is_nan() || c.value() < 0.0)
         {

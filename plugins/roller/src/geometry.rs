@@ -15,7 +15,7 @@
 //! outer and one on the inner (thrust one way, `thrust_direction`); `NUP` two on the outer, one
 //! plus a loose flange ring on the inner (thrust both ways).
 
-use raceway_bearing::geometry::GeometryError;
+use raceway_bearing::geometry::{GeometryError, check_element_ring};
 use raceway_core::fem::material::{Material, MaterialSpec};
 use raceway_core::units::{Angle, Length};
 use raceway_tribology::hertz::{HertzMethod, PointContact, effective_modulus, series_stiffness};
@@ -245,13 +245,8 @@ impl RollerGeometry {
         lubricant: Option<LubricantSpec>,
     ) -> Result<Self, GeometryError> {
         let z = spec.roller_count;
-        if !(3..=1000).contains(&z) {
-            return Err(err(
-                "geometry.roller_count",
-                format!("a bearing needs 3 to 1000 rollers, found {z}"),
-            ));
-        }
-        let d = positive("geometry.roller_diameter", spec.roller_diameter.value())?;
+        let (d, dm) =
+            check_element_ring("roller", z, spec.roller_diameter.value(), spec.pitch_diameter.value())?;
         let l = positive("geometry.roller_length", spec.roller_length.value())?;
         let lt = match spec.roller_total_length {
             Some(v) => positive("geometry.roller_total_length", v.value())?,
@@ -264,29 +259,6 @@ impl RollerGeometry {
                     "the total length ({:.4} mm) is shorter than the effective length ({:.4} mm)",
                     lt * 1e3,
                     l * 1e3
-                ),
-            ));
-        }
-        let dm = positive("geometry.pitch_diameter", spec.pitch_diameter.value())?;
-        if d >= dm {
-            return Err(err(
-                "geometry.roller_diameter",
-                format!(
-                    "the roller ({:.4} mm) must be smaller than the pitch diameter ({:.4} mm)",
-                    d * 1e3,
-                    dm * 1e3
-                ),
-            ));
-        }
-        let chord = dm * (PI / z as f64).sin();
-        if chord <= d {
-            return Err(err(
-                "geometry.roller_count",
-                format!(
-                    "{z} rollers of {:.4} mm do not fit on a {:.4} mm pitch circle (neighbour spacing {:.4} mm)",
-                    d * 1e3,
-                    dm * 1e3,
-                    chord * 1e3
                 ),
             ));
         }

@@ -8,7 +8,7 @@
 //! differentiates it). No contact damping (the ball spring's `damping` is not offered here).
 
 use crate::model::RollerModel;
-use raceway_bearing::spring_element::find_body;
+use raceway_bearing::spring_element::{find_body, spring_speed};
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::joint::SpeedProfile;
 use raceway_core::math::Vec3;
@@ -68,16 +68,7 @@ impl RollerBearingSpring {
                 "a roller bearing sits on a flexible-body node, written `body.node`",
             ));
         };
-        let speed = match (options.speed, b.structure().speed_of(node_ref)) {
-            (Some(p), _) => Some(b.add_speed(p)),
-            (None, s) => s,
-        };
-        if options.varying_compliance && speed.is_none() {
-            return Err(BuildError::at(
-                "spring.varying_compliance",
-                "varying compliance needs a speed: give `spring.speed` or a spinning host body",
-            ));
-        }
+        let speed = spring_speed(b, node_ref, options.speed, options.varying_compliance)?;
         Ok(RollerBearingSpring {
             name: Some(name),
             model,
