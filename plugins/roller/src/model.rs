@@ -133,13 +133,19 @@ impl RollerModel {
                 let norm = |r: &[f64; 2]| r[0].abs() + (r[1] / half).abs();
                 let n0 = norm(&r);
                 let mut t = 1.0;
-                loop {
+                let mut improved = false;
+                while t >= 1e-6 {
                     let (ni, no, nr) = residual(w + t * dw, beta + t * db);
-                    if norm(&nr) < n0 || t < 1e-6 {
+                    if norm(&nr) < n0 {
                         (w, beta, i, o, r) = (w + t * dw, beta + t * db, ni, no, nr);
+                        improved = true;
                         break;
                     }
                     t *= 0.5;
+                }
+                // at the rounding floor no step reduces the residual: that is the solution
+                if !improved {
+                    break;
                 }
             }
         }
