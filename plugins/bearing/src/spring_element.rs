@@ -74,13 +74,35 @@ component_made_serde!(BallBearingSpring, "ball_bearing_spring", "without a `dyna
 
 /// A body of the structure built so far by name, with the valid names in the error (as the
 /// engine's `Resolver::body`).
-fn find_body(s: &Structure, key: &str, name: &str) -> Result<BodyRef, BuildError> {
+pub fn find_body(s: &Structure, key: &str, name: &str) -> Result<BodyRef, BuildError> {
     s.find(name).ok_or_else(|| {
         let names = s.body_names();
         let shown: Vec<_> = names.iter().take(12).map(|n| format!("`{n}`")).collect();
         let more = if names.len() > 12 { format!(" and {} more", names.len() - 12) } else { String::new() };
         BuildError::at(key, format!("no body named `{name}`: valid names are {}{more}", shown.join(", ")))
     })
+}
+
+/// The speed a spring bearing on `node` reads (its cage, its centrifugal force): the scene's
+/// `spring.speed` registered with the builder, else the node's body speed; varying compliance
+/// without either is an error at `spring.varying_compliance`. Shared by the roller plugin.
+pub fn spring_speed(
+    b: &mut ModelBuilder,
+    node: BodyRef,
+    speed: Option<SpeedProfile>,
+    varying_compliance: bool,
+) -> Result<Option<usize>, BuildError> {
+    let speed = match (speed, b.structure().speed_of(node)) {
+        (Some(p), _) => Some(b.add_speed(p)),
+        (None, s) => s,
+    };
+    if varying_compliance && speed.is_none() {
+        return Err(BuildError::at(
+            "spring.varying_compliance",
+            "varying compliance needs a speed: give `spring.speed` or a spinning host body",
+        ));
+    }
+    Ok(speed)
 }
 
 impl BallBearingSpring {
@@ -115,16 +137,7 @@ impl BallBearingSpring {
                 ),
             ));
         }
-        let speed = match (spring.speed, b.structure().speed_of(node_ref)) {
-            (Some(p), _) => Some(b.add_speed(p)),
-            (None, s) => s,
-        };
-        if spring.varying_compliance && speed.is_none() {
-            return Err(BuildError::at(
-                "spring.varying_compliance",
-                "varying compliance needs a speed: give `spring.speed` or a spinning host body",
-            ));
-        }
+        let speed = spring_speed(b, node_ref, spring.speed, spring.varying_compliance)?;
         if let Some(c) = spring.damping
             && (c.value().is_nan() || c.value() < 0.0)
         {

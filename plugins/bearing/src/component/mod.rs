@@ -28,6 +28,7 @@ mod set;
 pub use crate::spring_element::{BallBearingSpring, SpringOptions};
 pub use crate::thrust::ThrustDirection;
 pub use operating::{QuasiStaticSpec, RingDisplacement, RingLoad};
+pub use report::pass_frequencies;
 pub use scene::{SceneBearing, bearings_in};
 pub use set::{Arrangement, BearingSetComponent};
 
@@ -355,7 +356,7 @@ impl BallBearingComponent {
                 t.outer.contact_angle.to_degrees()
             );
             let z = self.geometry().map_err(build_error)?.ball_count;
-            let frequencies = report::frequencies(z, speed, t.orbital_speed, &how);
+            let frequencies = report::pass_frequencies(z, speed, t.orbital_speed, "ball", &how);
             let (json, text) = (report::traction_json(&name, &t), report::traction_text(&name, &t));
             return Ok(OperatingReport { name, json, text, frequencies });
         }
@@ -363,7 +364,7 @@ impl BallBearingComponent {
         let op = self.operating(speed).map_err(build_error)?;
         let s = jh.solve(&op).map_err(|e| BuildError::at("", format!("bearing `{name}`: {e}")))?;
         let how = report::operating_angles(&s);
-        let frequencies = report::frequencies(s.balls.len(), speed, s.cage_speed, &how);
+        let frequencies = report::pass_frequencies(s.balls.len(), speed, s.cage_speed, "ball", &how);
         let json = report::bearing_json(&name, &s, self.quasistatic.control);
         let text = report::table_text(&name, &s);
         Ok(OperatingReport { name, json, text, frequencies })

@@ -184,12 +184,14 @@ pub(super) fn traction_text(name: &str, t: &TractionEquilibrium) -> String {
     out
 }
 
-/// The characteristic frequencies at an operating point whose cage (orbit) speed is `cage`
-/// (rad/s) with the inner ring at `shaft` (rad/s) and the outer ring fixed: the cage frequency
-/// f_c, the varying-compliance (and outer ball-pass) frequency Z f_c, marked, and the inner
-/// ball-pass frequency Z (f_s − f_c). The cage speed is the solution's, so the contact angles
-/// are the operating ones, not the free one. `how` ends each description.
-pub(super) fn frequencies(z: usize, shaft: f64, cage: f64, how: &str) -> Vec<Frequency> {
+/// The characteristic frequencies at an operating point of a bearing of `z` rolling elements
+/// (`element`: "ball", "roller") whose cage (orbit) speed is `cage` (rad/s) with the inner
+/// ring at `shaft` (rad/s) and the outer ring fixed: the cage frequency f_c, the
+/// varying-compliance (and outer element-pass) frequency Z f_c, marked, and the inner
+/// element-pass frequency Z (f_s − f_c). The cage speed is the solution's, so the contact
+/// angles are the operating ones, not the free one. `how` ends each description. Shared by
+/// the rolling-element plugins.
+pub fn pass_frequencies(z: usize, shaft: f64, cage: f64, element: &str, how: &str) -> Vec<Frequency> {
     let tau = std::f64::consts::TAU;
     let (f_s, f_c, z) = (shaft / tau, cage / tau, z as f64);
     let f = |label: &str, hz: f64, what: &str, mark: bool| Frequency {
@@ -201,7 +203,12 @@ pub(super) fn frequencies(z: usize, shaft: f64, cage: f64, how: &str) -> Vec<Fre
     vec![
         f("f_c", f_c, "cage frequency", false),
         f("f_VC", z * f_c, "varying-compliance frequency Z f_c", true),
-        f("BPFI", z * (f_s - f_c), "ball-pass frequency of the inner race Z (f_s − f_c)", false),
+        f(
+            "BPFI",
+            z * (f_s - f_c),
+            &format!("{element}-pass frequency of the inner race Z (f_s − f_c)"),
+            false,
+        ),
     ]
 }
 
