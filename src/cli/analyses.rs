@@ -5,10 +5,12 @@ use crate::plot::SavePng;
 use crate::plot::results::campbell_chart;
 use anyhow::{Context as _, Result, bail};
 use raceway_core::analysis;
+use raceway_core::analysis::{CampbellResult, ModalResult, StaticResult, UnbalanceResponse};
 use raceway_core::body::FlexibleBody;
 use raceway_core::fem::{MassProperties, ShaftComponent, ShaftMassSummary};
 use raceway_core::math::DMatrix;
 use raceway_core::model::Model;
+use raceway_core::scene::LoadedScene;
 use raceway_core::units::AngularVelocity;
 use serde::Deserialize as _;
 use std::path::{Path, PathBuf};
@@ -57,9 +59,10 @@ pub fn parse_speed_range(s: &str) -> Result<Vec<f64>> {
     Ok((0..n).map(|i| clean_rpm((lo + i as f64 * step) * to_rpm)).collect())
 }
 
-fn model_of(scene: &Path, set: &[String]) -> Result<Model> {
-    let loaded = load_scene(scene, set)?;
-    loaded.build_for_analysis().map_err(|e| anyhow::anyhow!("{e}"))
+/// The model the linearised analyses use. A scene error stays a `SceneError` inside the
+/// `anyhow::Error` (the Python package raises it as `raceway.SceneError`); its message is the same.
+fn analysis_model(loaded: &LoadedScene) -> Result<Model> {
+    Ok(loaded.build_for_analysis()?)
 }
 
 fn out_dir(dir: &Path) -> Result<()> {
@@ -68,6 +71,19 @@ fn out_dir(dir: &Path) -> Result<()> {
 
 fn write(path: PathBuf, text: &str) -> Result<()> {
     std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// The modal analysis `raceway modal` makes: at `speed` ("5400 rpm"), axial modes left out
+/// when `lateral`.
+pub fn modal_result(loaded: &LoadedScene, speed: &str, lateral: bool) -> Result<ModalResult> {
+    let rpm = parse_speed(speed)?;
+    let mut model = analysis_model(loaded)?;
+    let mut r = analysis::modal(&mut model, rpm * std::f64::consts::PI / 30.0)?;
+    r.speed_rpm = rpm;
+    if lateral {
+        r.modes.retain(|m| m.whirl != analysis::Whirl::Axial);
+    }
+    Ok(r)
 }
 
 /// `raceway modal`.
@@ -80,13 +96,8 @@ pub fn modal(
     out: Option<&Path>,
     set: &[String],
 ) -> Result<()> {
-    let rpm = parse_speed(speed)?;
-    let mut model = model_of(scene, set)?;
-    let mut r = analysis::modal(&mut model, rpm * std::f64::consts::PI / 30.0)?;
-    r.speed_rpm = rpm;
-    if lateral {
-        r.modes.retain(|m| m.whirl != analysis::Whirl::Axial);
-    }
+    let r = modal_result(&load_scene(scene, set)?, speed, lateral)?;
+    let rpm = r.speed_rpm;
     if r.rigid_body_roots > 0 {
         eprintln!(
             "note: {} free rigid-body motion(s) (zero eigenvalues) left out of the modes",
@@ -125,6 +136,24 @@ pub fn modal(
     Ok(())
 }
 
+/// The Campbell diagram `raceway campbell` draws: `speeds` as `START:STOP:STEP UNIT`.
+pub fn campbell_result(
+    loaded: &LoadedScene,
+    speeds: &str,
+    modes: usize,
+    orders: &[f64],
+    max_damping_ratio: f64,
+) -> Result<CampbellResult> {
+    if max_damping_ratio.is_nan() || max_damping_ratio <= 0.0 {
+        bail!(
+            "--max-damping-ratio {max_damping_ratio}: give a positive damping ratio (1 keeps every crossing)"
+        );
+    }
+    let speeds = parse_speed_range(speeds)?;
+    let mut model = analysis_model(loaded)?;
+    Ok(analysis::campbell_with_damping_limit(&mut model, &speeds, modes, orders, max_damping_ratio)?)
+}
+
 /// `raceway campbell`.
 pub fn campbell(
     scene: &Path,
@@ -135,15 +164,10 @@ pub fn campbell(
     out: &Path,
     set: &[String],
 ) -> Result<()> {
-    if max_damping_ratio.is_nan() || max_damping_ratio <= 0.0 {
-        bail!(
-            "--max-damping-ratio {max_damping_ratio}: give a positive damping ratio (1 keeps every crossing)"
-        );
-    }
-    let speeds = parse_speed_range(speeds)?;
-    let mut model = model_of(scene, set)?;
+    let loaded = load_scene(scene, set)?;
     let started = std::time::Instant::now();
-    let c = analysis::campbell_with_damping_limit(&mut model, &speeds, modes, orders, max_damping_ratio)?;
+    let c = campbell_result(&loaded, speeds, modes, orders, max_damping_ratio)?;
+    let speeds = &c.speeds_rpm;
     out_dir(out)?;
     write(out.join("campbell.csv"), &c.to_csv())?;
     write(out.join("criticals.json"), &(serde_json::to_string_pretty(&c.criticals_json())? + "\n"))?;
@@ -186,13 +210,20 @@ fn resolve_node(model: &Model, node: &str) -> Result<usize> {
     })
 }
 
+/// The unbalance response `raceway unbalance` writes, at `node` (an index or a name).
+pub fn unbalance_result(loaded: &LoadedScene, speeds: &str, node: &str) -> Result<UnbalanceResponse> {
+    let speeds = parse_speed_range(speeds)?;
+    let mut model = analysis_model(loaded)?;
+    let idx = resolve_node(&model, node)?;
+    Ok(analysis::unbalance_response(&mut model, idx, &speeds)?)
+}
+
 /// `raceway unbalance`.
 pub fn unbalance(scene: &Path, speeds: &str, node: &str, out: &Path, set: &[String]) -> Result<()> {
-    let speeds = parse_speed_range(speeds)?;
-    let mut model = model_of(scene, set)?;
-    let idx = resolve_node(&model, node)?;
+    let loaded = load_scene(scene, set)?;
     let started = std::time::Instant::now();
-    let r = analysis::unbalance_response(&mut model, idx, &speeds)?;
+    let r = unbalance_result(&loaded, speeds, node)?;
+    let speeds = &r.speeds_rpm;
     out_dir(out)?;
     write(out.join("response.csv"), &r.to_csv())?;
     r.save_png(&out.join("response.png"))?;
@@ -209,11 +240,16 @@ pub fn unbalance(scene: &Path, speeds: &str, node: &str, out: &Path, set: &[Stri
     Ok(())
 }
 
+/// The static deflection `raceway static` prints, at `speed`.
+pub fn static_result(loaded: &LoadedScene, speed: &str) -> Result<StaticResult> {
+    let rpm = parse_speed(speed)?;
+    let mut model = analysis_model(loaded)?;
+    Ok(analysis::static_deflection(&mut model, rpm * std::f64::consts::PI / 30.0)?)
+}
+
 /// `raceway static`.
 pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &[String]) -> Result<()> {
-    let rpm = parse_speed(speed)?;
-    let mut model = model_of(scene, set)?;
-    let r = analysis::static_deflection(&mut model, rpm * std::f64::consts::PI / 30.0)?;
+    let r = static_result(&load_scene(scene, set)?, speed)?;
     if json {
         println!("{}", serde_json::to_string_pretty(&r)?);
     } else {
@@ -243,34 +279,44 @@ pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &
 /// `raceway info`: bodies, nodes and their positions, mass properties (each flexible body as a
 /// rigid body, each shaft alone, its disks), elements, channels.
 pub fn info(scene: &Path, set: &[String]) -> Result<()> {
+    print!("{}", info_text(&load_scene(scene, set)?)?);
+    Ok(())
+}
+
+/// What `raceway info` prints, as text.
+pub fn info_text(loaded: &LoadedScene) -> Result<String> {
+    use std::fmt::Write as _;
+    let mut o = String::new();
     // the model a run integrates (a dynamic bearing's balls and cage included)
-    let loaded = load_scene(scene, set)?;
-    let model = loaded.build().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let model = loaded.build()?;
     let s = &model.structure;
     for b in &s.rigid {
-        println!("rigid body {}: mass {:.6} kg", b.name, b.mass);
+        writeln!(o, "rigid body {}: mass {:.6} kg", b.name, b.mass)?;
     }
     for f in &s.flex {
-        println!(
+        writeln!(
+            o,
             "flexible body {}: {} nodes, {} DOF ({} fixed)",
             f.name,
             f.nodes.len(),
             f.dofs(),
             f.fixed.iter().filter(|x| **x).count()
-        );
+        )?;
         let m = flex_mass_properties(f);
-        println!(
+        writeln!(
+            o,
             "  as a rigid body (with its disks and attached bodies): mass {:.6} kg, centre of mass x = {:.3} mm; transverse inertia about it {:.6e} kg m^2",
             m.mass,
             m.centre_x * 1e3,
             m.transverse
-        );
+        )?;
         for n in &f.nodes {
-            println!("  {}.{:<6} x = {:>10.3} mm", f.name, n.name, n.position.x * 1e3);
+            writeln!(o, "  {}.{:<6} x = {:>10.3} mm", f.name, n.name, n.position.x * 1e3)?;
         }
     }
     for a in &s.attached {
-        println!(
+        writeln!(
+            o,
             "attached body {} on {}.{}: mass {} kg, polar inertia {:.6e} kg m^2, diametral inertia {:.6e} kg m^2",
             a.name,
             s.flex[a.flex].name,
@@ -278,12 +324,13 @@ pub fn info(scene: &Path, set: &[String]) -> Result<()> {
             a.mass,
             a.polar_inertia,
             a.diametral_inertia
-        );
+        )?;
     }
     for (name, m) in shaft_mass_summaries(&loaded.table)? {
-        println!("shaft {name} alone (no disks): {}", mass_line(&m.shaft));
+        writeln!(o, "shaft {name} alone (no disks): {}", mass_line(&m.shaft))?;
         for (i, d) in m.disks.iter().enumerate() {
-            println!(
+            writeln!(
+                o,
                 "  disk {} on {name}.n{} (x = {:.3} mm): mass {:.6} kg, polar inertia {:.6e} kg m^2, diametral inertia {:.6e} kg m^2",
                 d.name.clone().unwrap_or_else(|| format!("disks[{i}]")),
                 d.node,
@@ -291,29 +338,29 @@ pub fn info(scene: &Path, set: &[String]) -> Result<()> {
                 d.disk.mass,
                 d.disk.polar,
                 d.disk.diametral
-            );
+            )?;
         }
         if !m.disks.is_empty() {
-            println!("  shaft {name} with its disks: {}", mass_line(&m.rotor));
+            writeln!(o, "  shaft {name} with its disks: {}", mass_line(&m.rotor))?;
         }
     }
     for (name, e) in model.element_names.iter().zip(&model.elements) {
-        println!("element {name} ({})", e.typetag_name());
+        writeln!(o, "element {name} ({})", e.typetag_name())?;
     }
-    println!("{} state entries; {} recordable channels", s.layout.len(), model.channels().len());
+    writeln!(o, "{} state entries; {} recordable channels", s.layout.len(), model.channels().len())?;
     // what the linearised analyses use instead, where it differs (dynamic bearings become their
     // quasi-static equivalents)
-    let analysis = loaded.build_for_analysis().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let analysis = analysis_model(loaded)?;
     let differs = analysis.element_names.len() != model.element_names.len()
         || analysis.elements.iter().zip(&model.elements).any(|(a, b)| a.typetag_name() != b.typetag_name());
     if differs {
-        println!("for modal, campbell, unbalance and static analyses the scene is built with:");
+        writeln!(o, "for modal, campbell, unbalance and static analyses the scene is built with:")?;
         for (name, e) in analysis.element_names.iter().zip(&analysis.elements) {
-            println!("  element {name} ({})", e.typetag_name());
+            writeln!(o, "  element {name} ({})", e.typetag_name())?;
         }
-        println!("  {} state entries", analysis.structure.layout.len());
+        writeln!(o, "  {} state entries", analysis.structure.layout.len())?;
     }
-    Ok(())
+    Ok(o)
 }
 
 /// "mass … kg, centre of mass x = … mm; polar … and transverse … kg m^2 about it".

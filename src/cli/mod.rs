@@ -328,6 +328,10 @@ fn conclude_run(
                 s.channels,
                 out.display()
             );
+            // the report's numbers as data; as for the report, their failure does not fail the run
+            if let Err(e) = crate::report::metrics::write_metrics(out) {
+                eprintln!("warning: no metrics.json: {e:#}");
+            }
             if !no_report {
                 // A report that cannot be drawn does not fail the run: its data are written.
                 match crate::report::write_report(out) {
@@ -349,6 +353,15 @@ fn conclude_run(
     }
 }
 
+/// `--duration` of `raceway run`: a positive time with a unit, in seconds.
+pub fn parse_duration(d: &str) -> Result<f64> {
+    let t = Time::parse(d).map_err(|e| anyhow::anyhow!("--duration: {e}"))?;
+    if !(t.value() > 0.0 && t.value().is_finite()) {
+        bail!("--duration {d:?}: the simulated time must be positive, e.g. --duration \"0.2 s\"");
+    }
+    Ok(t.value())
+}
+
 fn run(
     scene: PathBuf,
     out: PathBuf,
@@ -358,16 +371,7 @@ fn run(
     no_report: bool,
 ) -> Result<ExitCode> {
     let loaded = load_scene(&scene, &set)?;
-    let duration = match duration {
-        Some(d) => {
-            let t = Time::parse(&d).map_err(|e| anyhow::anyhow!("--duration: {e}"))?;
-            if !(t.value() > 0.0 && t.value().is_finite()) {
-                bail!("--duration {d:?}: the simulated time must be positive, e.g. --duration \"0.2 s\"");
-            }
-            Some(t.value())
-        }
-        None => None,
-    };
+    let duration = duration.as_deref().map(parse_duration).transpose()?;
     let bar = run_progress_bar(quiet);
     let mut cb = |p: Progress| show_progress(&bar, p);
     let options = RunOptions {

@@ -27,6 +27,7 @@ use raceway_bearing::QuasiStaticSolution;
 use raceway_bearing::component::{SceneBearing, bearings_in};
 use raceway_bearing::traction_equilibrium::{TractionContact, TractionEquilibrium};
 use raceway_core::model::Model;
+use raceway_core::scene::LoadedScene;
 use raceway_core::units::AngularVelocity;
 use serde_json::{Value, json};
 use std::path::Path;
@@ -180,10 +181,24 @@ pub fn quasistatic(
     traction: bool,
     set: &[String],
 ) -> Result<()> {
-    let loaded = load_scene(scene, set)?;
-    let all = bearings_in(&loaded).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let out = quasistatic_of(&load_scene(scene, set)?, bearing, speed, json, traction)?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    }
+    Ok(())
+}
+
+/// The solutions `raceway quasistatic --json` prints (tables printed instead unless `json`).
+pub fn quasistatic_of(
+    loaded: &LoadedScene,
+    bearing: Option<&str>,
+    speed: Option<&str>,
+    json: bool,
+    traction: bool,
+) -> Result<Value> {
+    let all = bearings_in(loaded).map_err(|e| anyhow::anyhow!("{e}"))?;
     if all.is_empty() {
-        bail!("{}: the scene has no `angular_contact_ball_bearing` component", scene.display());
+        bail!("{}: the scene has no `angular_contact_ball_bearing` component", loaded.file);
     }
     let chosen: Vec<&SceneBearing> = match bearing {
         Some(n) => {
@@ -232,8 +247,5 @@ pub fn quasistatic(
             print_table(&c.name, &s);
         }
     }
-    if json {
-        println!("{}", serde_json::to_string_pretty(&json!({ "bearings": out }))?);
-    }
-    Ok(())
+    Ok(json!({ "bearings": out }))
 }

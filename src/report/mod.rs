@@ -30,6 +30,7 @@
 //! ```
 
 mod html;
+pub mod metrics;
 pub mod scene;
 pub mod sweep;
 mod toml_text;
@@ -1090,7 +1091,7 @@ impl<'a> Report<'a> {
                 }
             }
             if let Some(w) = &speed {
-                let m = mean(&w.values);
+                let (m, rms) = metrics::cage_speed_stats(&w.values);
                 let t_ms: Vec<f64> = self.time.iter().map(|t| t * 1e3).collect();
                 let dev: Vec<f64> = w.values.iter().map(|v| v - m).collect();
                 charts.push(
@@ -1102,7 +1103,6 @@ impl<'a> Report<'a> {
                     .series(Series::line("", t_ms, dev.clone()))
                     .hline(0.0, ""),
                 );
-                let rms = (dev.iter().map(|d| d * d).sum::<f64>() / dev.len().max(1) as f64).sqrt();
                 let mut n = format!("mean cage speed {m:.2} rad/s, RMS fluctuation {rms:.3} rad/s");
                 let expected = self.bearing(b).and_then(|g| {
                     let sp = g.body.as_deref().and_then(|body| self.speed_of(body))?;

@@ -1,0 +1,84 @@
+//! The numbers of a run as data, written by `raceway run` as `DIR/metrics.json` beside
+//! `summary.json` (and read by the Python package's `RunResult.metrics`):
+//!
+//! ```json
+//! {"samples": n, "rate_hz": f,
+//!  "channels": {"<name>": {"unit", "mean", "amplitude", "rms", "peaks": [{"frequency_hz", "amplitude"}]}},
+//!  "cages": [{"bearing", "mean_speed_rad_s", "rms_fluctuation_rad_s"}],
+//!  "skipped": ["<name>: why", ...]}
+//! ```
+//!
+//! Per channel the statistics a sweep measures ([`crate::sweep::metrics::analyse`]: mean, half
+//! peak-to-peak amplitude, RMS about the mean, the dominant lines of the Hann spectrum); per
+//! cage (a `<bearing>.land.cage_speed` channel) its mean speed and RMS fluctuation as the
+//! report's cage section states them ([`cage_speed_stats`]). A channel with a non-finite sample,
+//! or a record of fewer than 8 samples, is listed under `skipped` instead.
+
+use crate::plot::run_data::RunData;
+use crate::sweep::metrics::analyse;
+use anyhow::{Context as _, Result};
+use serde_json::{Map, Value, json};
+use std::path::Path;
+
+/// The fewest samples a spectrum is taken of.
+const MIN_SAMPLES: usize = 8;
+
+/// Mean of a cage's speed (finite samples) and the RMS of its deviation from that mean.
+pub fn cage_speed_stats(values: &[f64]) -> (f64, f64) {
+    let finite: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    let m = finite.iter().sum::<f64>() / finite.len() as f64;
+    let dev: Vec<f64> = values.iter().map(|v| v - m).collect();
+    let rms = (dev.iter().map(|d| d * d).sum::<f64>() / dev.len().max(1) as f64).sqrt();
+    (m, rms)
+}
+
+/// The metrics of the run in `dir` (see the module documentation).
+///
+/// # Errors
+/// An unreadable run directory.
+pub fn run_metrics(dir: &Path) -> Result<Value> {
+    let run = RunData::open(dir)?;
+    let mut skipped = Vec::new();
+    let mut names = Vec::new();
+    let mut cages = Vec::new();
+    for (i, c) in run.columns().iter().enumerate().skip(1) {
+        let x = run.column(i);
+        if let Some(bearing) = c.name.strip_suffix(".land.cage_speed") {
+            let (mean, rms) = cage_speed_stats(&x);
+            cages.push(json!({"bearing": bearing, "mean_speed_rad_s": mean, "rms_fluctuation_rad_s": rms}));
+        }
+        if x.len() < MIN_SAMPLES {
+            skipped.push(format!("{}: {} samples, fewer than {MIN_SAMPLES}", c.name, x.len()));
+        } else if x.iter().any(|v| !v.is_finite()) {
+            skipped.push(format!("{}: a sample is not finite", c.name));
+        } else {
+            names.push(c.name.clone());
+        }
+    }
+    let mut channels = Map::new();
+    let mut rate = Value::Null;
+    if !names.is_empty() {
+        let a = analyse(dir, &names)?;
+        rate = json!(a.rate);
+        for (name, s) in names.iter().zip(&a.stats) {
+            let unit = &run.columns()[run.find(name)?].unit;
+            let peaks: Vec<Value> = s
+                .peaks
+                .iter()
+                .map(|p| json!({"frequency_hz": p.frequency, "amplitude": p.amplitude}))
+                .collect();
+            channels.insert(
+                name.clone(),
+                json!({"unit": unit, "mean": s.mean, "amplitude": s.amplitude, "rms": s.rms, "peaks": peaks}),
+            );
+        }
+    }
+    Ok(json!({"samples": run.rows(), "rate_hz": rate, "channels": channels, "cages": cages, "skipped": skipped}))
+}
+
+/// Writes [`run_metrics`] of `dir` as `dir/metrics.json`.
+pub fn write_metrics(dir: &Path) -> Result<()> {
+    let path = dir.join("metrics.json");
+    let text = serde_json::to_string_pretty(&run_metrics(dir)?)? + "\n";
+    std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))
+}
