@@ -25,6 +25,14 @@ def _plain(v):
     return v
 
 
+def _complex(v) -> np.ndarray:
+    """The inverse of ``_plain`` for complex arrays ([re, im] pairs), signs of zeros kept."""
+    a = np.asarray(v, dtype=float)
+    out = np.empty(a.shape[:-1], dtype=complex)
+    out.real, out.imag = a[..., 0], a[..., 1]
+    return out
+
+
 def _figure(backend):
     if backend == "plotly":
         import plotly.graph_objects as go
@@ -94,8 +102,7 @@ class ModalResult(Result):
         r.shapes = np.asarray(shapes)
         r.nodes = list(details["nodes"])
         r.node_x = np.array(details["node_x"], dtype=float)
-        ev = np.array(details["eigenvalues"], dtype=float).reshape(-1, 2)
-        r.eigenvalues = ev[:, 0] + 1j * ev[:, 1]
+        r.eigenvalues = _complex(np.array(details["eigenvalues"], dtype=float).reshape(-1, 2))
         r.rigid_body_roots = details["rigid_body_roots"]
         r.divergent_roots = list(details["divergent_roots"])
         return r
@@ -111,8 +118,7 @@ class ModalResult(Result):
 
     @classmethod
     def _from_state(cls, d):
-        s = np.array(d["shapes"], dtype=float)
-        shapes = s[..., 0] + 1j * s[..., 1] if s.size else np.zeros((0, len(d["nodes"]), 5), complex)
+        shapes = _complex(d["shapes"]) if d["shapes"] else np.zeros((0, len(d["nodes"]), 5), complex)
         return cls._make(d["json_text"], shapes, d["details"])
 
     def plot(self, modes=None, dof=1, backend="matplotlib"):
@@ -233,7 +239,7 @@ class UnbalanceResult(Result):
 
     @classmethod
     def _from_state(cls, d):
-        c = lambda v: np.array(v, dtype=float).reshape(-1, 2) @ np.array([1, 1j])  # noqa: E731
+        c = lambda v: _complex(np.array(v, dtype=float).reshape(-1, 2))  # noqa: E731
         return cls._make(d["csv"], d["node"], np.array(d["speeds_rpm"]), c(d["u_y"]), c(d["u_z"]))
 
     def plot(self, backend="matplotlib"):
