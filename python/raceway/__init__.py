@@ -3,10 +3,12 @@ machines (ball bearings with every ball and cage, elastic rotors), with the CLI'
 for bit.
 
 >>> import raceway
->>> scene = raceway.load(raceway.example_scene("quickstart-jeffcott"))
+>>> scene = raceway.load(raceway.example_scene("rotor-table2-rigid"))
 >>> m = scene.modal(speed="3000 rpm", modes=2)
->>> m.frequencies_hz.shape
-(2,)
+>>> m.frequencies_hz.shape, m.shapes.shape
+((2,), (2, 11, 5))
+>>> m.whirl.tolist()
+['backward', 'forward']
 """
 
 from __future__ import annotations

@@ -23,6 +23,10 @@ def _override_text(value: Any) -> str:
     it parses, else a string: ``"3 kg"``, ``"1e-9"``), anything else as its TOML literal."""
     if isinstance(value, str):
         return value
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)  # shortest round-trip text; TOML reads it back exactly (inf, nan too)
     return _native.json_to_toml(json.dumps(value), False)
 
 
