@@ -9,14 +9,14 @@
 # Environment: RACEWAY_BIN the CLI to compare against (default target/debug/raceway);
 # PYTHON the interpreter (default python3, ≥ 3.10); RACEWAY_PY_VENV the venv (default
 # target/python-venv, kept between runs: pip only installs what is missing).
-# The package builds into CARGO_TARGET_DIR (default target/python-build): a nested cargo on
-# the outer target/ would wait for the lock of the `cargo test` that runs this script.
+# The package builds into CARGO_TARGET_DIR (default target/, sharing what `cargo test` built:
+# cargo releases the target dir's lock once the tests are built, before they run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 python=${PYTHON:-python3}
 venv=${RACEWAY_PY_VENV:-$root/target/python-venv}
-export CARGO_TARGET_DIR=${CARGO_TARGET_DIR_PYTHON:-$root/target/python-build}
+export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-$root/target}
 export RACEWAY_BIN=${RACEWAY_BIN:-$root/target/debug/raceway}
 
 fail() { echo "python-check: FAILED: $*" >&2; exit 1; }
