@@ -61,9 +61,10 @@ fn campbell(
     let c = py
         .detach(|| scene.load().and_then(|l| campbell_result(&l, speeds, modes, &orders, max_damping_ratio)))
         .map_err(|e| to_py(py, e))?;
-    let rows = |f: &dyn Fn(&raceway_core::analysis::Mode) -> serde_json::Value| -> Vec<Vec<serde_json::Value>> {
-        c.points.iter().map(|p| p.modes.iter().take(c.modes).map(f).collect()).collect()
-    };
+    let rows =
+        |f: &dyn Fn(&raceway_core::analysis::Mode) -> serde_json::Value| -> Vec<Vec<serde_json::Value>> {
+            c.points.iter().map(|p| p.modes.iter().take(c.modes).map(f).collect()).collect()
+        };
     let table = json!({
         "speeds_rpm": c.speeds_rpm,
         "frequency_hz": rows(&|m| json!(m.frequency_hz)),
@@ -88,7 +89,9 @@ fn unbalance<'py>(
     Bound<'py, PyArray1<Complex64>>,
     Bound<'py, PyArray1<Complex64>>,
 )> {
-    let r = py.detach(|| scene.load().and_then(|l| unbalance_result(&l, speeds, node))).map_err(|e| to_py(py, e))?;
+    let r = py
+        .detach(|| scene.load().and_then(|l| unbalance_result(&l, speeds, node)))
+        .map_err(|e| to_py(py, e))?;
     Ok((
         r.to_csv(),
         r.node.clone(),
@@ -117,7 +120,11 @@ fn quasistatic(
     traction: bool,
 ) -> PyResult<String> {
     let v = py
-        .detach(|| scene.load().and_then(|l| quasistatic_of(&l, bearing.as_deref(), speed.as_deref(), true, traction)))
+        .detach(|| {
+            scene
+                .load()
+                .and_then(|l| quasistatic_of(&l, bearing.as_deref(), speed.as_deref(), true, traction))
+        })
         .map_err(|e| to_py(py, e))?;
     Ok(pretty(&v))
 }

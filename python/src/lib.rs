@@ -72,7 +72,11 @@ pub(crate) fn py_error<'py>(py: Python<'py>, class: &str, args: impl pyo3::call:
 /// anything else as `raceway.Error` with the CLI's message.
 pub(crate) fn to_py(py: Python<'_>, e: anyhow::Error) -> PyErr {
     if let Some(s) = e.downcast_ref::<SceneError>() {
-        return py_error(py, "_scene_error", (s.to_string(), s.file.clone(), s.line, s.key.clone(), s.from_override, s.message.clone()));
+        return py_error(
+            py,
+            "_scene_error",
+            (s.to_string(), s.file.clone(), s.line, s.key.clone(), s.from_override, s.message.clone()),
+        );
     }
     py_error(py, "_error", (format!("{e:#}"),))
 }
@@ -101,7 +105,8 @@ fn info(py: Python<'_>, scene: SceneSpec) -> PyResult<String> {
 /// value otherwise (`Scene.set` of a number, list or table).
 #[pyfunction]
 fn json_to_toml(json: &str, document: bool) -> PyResult<String> {
-    let v: serde_json::Value = serde_json::from_str(json).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let v: serde_json::Value =
+        serde_json::from_str(json).map_err(|e| PyValueError::new_err(e.to_string()))?;
     let err = |e: &dyn std::fmt::Display| PyValueError::new_err(format!("cannot write as TOML: {e}"));
     if document {
         let t: toml::Table = serde_json::from_value(v).map_err(|e| err(&e))?;

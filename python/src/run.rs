@@ -71,11 +71,8 @@ fn run(
     duration: Option<String>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<String> {
-    let duration = duration
-        .as_deref()
-        .map(raceway::cli::parse_duration)
-        .transpose()
-        .map_err(|e| to_py(py, e))?;
+    let duration =
+        duration.as_deref().map(raceway::cli::parse_duration).transpose().map_err(|e| to_py(py, e))?;
     let loaded = scene.load().map_err(|e| to_py(py, e))?;
     drop(loaded); // the scene is checked here; the worker loads its own copy
     let out_dir = PathBuf::from(&out);
@@ -85,7 +82,8 @@ fn run(
             let msg = format!("t = {:.4} / {:.4} s  steps {}", p.t, p.t_end, p.stats.steps);
             *shared.lock().unwrap_or_else(|e| e.into_inner()) = Some((p.t / p.t_end, msg));
         };
-        let options = RunOptions { out_dir: out_dir.clone(), duration, progress: Some(&mut cb), stop: Some(stop) };
+        let options =
+            RunOptions { out_dir: out_dir.clone(), duration, progress: Some(&mut cb), stop: Some(stop) };
         let r = sim::run(&loaded, options);
         if r.is_ok()
             && let Err(e) = raceway::report::metrics::write_metrics(&out_dir)
@@ -98,9 +96,21 @@ fn run(
         Ok(summary) => Ok(serde_json::to_string(&summary).expect("a summary serialises")),
         Err(RunError::Interrupted { t, dir, summary }) => {
             let cause = raised.map(|e| e.to_string());
-            Err(py_error(py, "_interrupted", (format!("interrupted at t = {t:.6e} s; resume with `raceway resume {dir}`"), t, dir, serde_json::to_string(&summary).ok(), cause)))
+            Err(py_error(
+                py,
+                "_interrupted",
+                (
+                    format!("interrupted at t = {t:.6e} s; resume with `raceway resume {dir}`"),
+                    t,
+                    dir,
+                    serde_json::to_string(&summary).ok(),
+                    cause,
+                ),
+            ))
         }
-        Err(RunError::Solver { message, t, dir, summary } | RunError::Output { message, t, dir, summary }) => {
+        Err(
+            RunError::Solver { message, t, dir, summary } | RunError::Output { message, t, dir, summary },
+        ) => {
             let entry = named_entry(&message);
             Err(py_error(py, "_run_failed", (message, t, dir, entry, serde_json::to_string(&summary).ok())))
         }
@@ -158,7 +168,14 @@ fn sweep_run(
                     Some((done as f64 / total as f64, format!("{done}/{total} cases")));
             }
         };
-        let config = RunConfig { out: PathBuf::from(&out), jobs, shard: None, resume: false, stop: Some(stop), report: &report };
+        let config = RunConfig {
+            out: PathBuf::from(&out),
+            jobs,
+            shard: None,
+            resume: false,
+            stop: Some(stop),
+            report: &report,
+        };
         sweep::run(&planned, &config)
     });
     if let Some(e) = raised {
@@ -166,7 +183,11 @@ fn sweep_run(
     }
     let o = result.map_err(|e| to_py(py, e))?;
     if o.interrupted > 0 {
-        return Err(py_error(py, "_error", (format!("the sweep was interrupted: {} of {total} cases unfinished", o.interrupted),)));
+        return Err(py_error(
+            py,
+            "_error",
+            (format!("the sweep was interrupted: {} of {total} cases unfinished", o.interrupted),),
+        ));
     }
     Ok(serde_json::json!({"cases": o.cases, "failed": o.failed, "files": o.files}).to_string())
 }

@@ -73,7 +73,9 @@ pub fn run_metrics(dir: &Path) -> Result<Value> {
             );
         }
     }
-    Ok(json!({"samples": run.rows(), "rate_hz": rate, "channels": channels, "cages": cages, "skipped": skipped}))
+    Ok(
+        json!({"samples": run.rows(), "rate_hz": rate, "channels": channels, "cages": cages, "skipped": skipped}),
+    )
 }
 
 /// Writes [`run_metrics`] of `dir` as `dir/metrics.json`.
