@@ -10,6 +10,9 @@
 //! - [`hydro`]: cage hydrodynamics, the Brewe–Hamrock ball–pocket force
 //!   ([`hydro::PocketHydrodynamics`], notes §5.1) and the short journal bearing of the guide land
 //!   ([`hydro::LandHydrodynamics`], closed-form π-film and numerical integration, notes §5.2).
+//! - [`life`]: rolling-bearing fatigue life for point and line contacts (physics-notes-2 §3):
+//!   ISO 281 C, C0, C_u, P (X, Y), L10, a_ISO and e_C, and the ISO/TS 16281 reference life from
+//!   the internal load distribution.
 //! - [`quantities`]: unit kinds the laws need beyond `raceway_core::units` (1/Pa, s²/m²).
 //!
 //! Every law is a `#[typetag::serde(tag = "type")]` trait object, so a scene names it by its
@@ -19,5 +22,6 @@
 pub mod ehl;
 pub mod hertz;
 pub mod hydro;
+pub mod life;
 pub mod quantities;
 pub mod traction;
