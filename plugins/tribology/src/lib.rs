@@ -7,6 +7,9 @@
 //! - [`traction`]: the [`traction::TractionLaw`] trait and its built-ins (ADORE-type curves in
 //!   slip speed and slide-to-roll ratio, regularised Coulomb, Eyring with a limiting shear
 //!   stress), physics-notes §4.2.
+//! - [`friction`]: friction torque and power loss (physics-notes-2 §4): traction × slip over the
+//!   ellipse, EHL rolling resistance, drag in the oil–air mixture, and Palmgren's and the SKF
+//!   model's catalogue estimates; the heat split.
 //! - [`hydro`]: cage hydrodynamics, the Brewe–Hamrock ball–pocket force
 //!   ([`hydro::PocketHydrodynamics`], notes §5.1) and the short journal bearing of the guide land
 //!   ([`hydro::LandHydrodynamics`], closed-form π-film and numerical integration, notes §5.2).
@@ -20,6 +23,7 @@
 //! can add its own impl. Parameters are written with units; a bare number where a unit belongs
 //! and an unknown key are errors.
 pub mod ehl;
+pub mod friction;
 pub mod hertz;
 pub mod hydro;
 pub mod life;
