@@ -5,6 +5,8 @@
 //! - [`spring`]: the quasi-static 5-DOF nonlinear spring (§3.1) with its analytic tangent
 //!   stiffness;
 //! - [`quasistatic`]: the Jones–Harris quasi-static model at speed (§3.2);
+//! - [`rating_life`]: ISO 281 / ISO/TS 16281 lives at a quasi-static solution
+//!   (`raceway_tribology::life`);
 //! - [`dynamics`]: the dynamic bearing (paper Eqs. 1–32): balls and cage as rigid bodies, the
 //!   ball–race, ball–pocket and cage–land contact elements, the initial state from Jones–Harris;
 //! - [`traction_equilibrium`]: the steady state of a ball under pure axial load with its friction
@@ -26,6 +28,7 @@ pub mod dynamics;
 pub mod geometry;
 pub mod prepared;
 pub mod quasistatic;
+pub mod rating_life;
 pub mod spring;
 pub mod spring_element;
 pub mod thrust;

@@ -1,0 +1,311 @@
+//! Rating life of the ball bearing at a quasi-static solution (physics-notes-2 §3; the
+//! plugin-neutral formulas are `raceway_tribology::life`).
+//!
+//! From the geometry: ISO 281 C (b_m = 1.3, f_c table at the free contact angle), ISO 76 C0,
+//! C_u = C0/22. From the solution: F_a = |reaction_x| and F_r = |reaction_(y,z)| of the balls on
+//! the inner ring (the ring moments do not enter P: ISO 281 has no moment term; they do enter
+//! the reference life), P = X F_r + Y F_a, L10 = (C/P)³ in Mrev and hours at the shaft speed.
+//! Modified life a1 a_ISO L10 with ν = η0/ρ of the scene's lubricant (its `viscosity` is read as
+//! the value at the operating temperature), ν1 at the shaft speed, e_C from the `life` table.
+//! Reference life (ISO/TS 16281 route): capacities from C at the nominal angle, the inner ring
+//! rotating relative to the load (cubic mean of Q_i), the outer stationary (10/3 mean of Q_o),
+//! combined with e = 10/9.
+
+use crate::geometry::BearingGeometry;
+use crate::quasistatic::QuasiStaticSolution;
+use raceway_tribology::life::equivalent::{Arrangement, equivalent_load_ball};
+use raceway_tribology::life::modified::{Cleanliness, ModifiedLife, contamination_factor, modified_life};
+use raceway_tribology::life::rating::{
+    RatingGeometry, dynamic_rating_ball, fatigue_load_limit, static_rating_ball,
+};
+use raceway_tribology::life::reference::{
+    ReferenceLife, RingLoading, capacities_from_rating_ball, reference_rating_life,
+};
+use raceway_tribology::life::{ContactKind, LifeError, basic_rating_life_mrev, life_hours};
+use serde::{Deserialize, Serialize};
+
+fn default_reliability() -> f64 {
+    90.0
+}
+
+/// The `life` table of a bearing component.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LifeSpec {
+    /// Contamination factor e_C (0 … 1). Default: the ISO 281 guidance mid-value for "normal
+    /// cleanliness", 0.55 below D_pw = 100 mm and 0.7 above (docs/life-friction.md).
+    #[serde(default)]
+    pub contamination_factor: Option<f64>,
+    /// Or: a cleanliness level for the ISO 281 Annex A continuous e_C ("high", "normal",
+    /// "slight_to_typical", "severe", "very_severe").
+    #[serde(default)]
+    pub cleanliness: Option<Cleanliness>,
+    /// Reliability (%) of the modified life, 90 … 99.95 (default 90: a1 = 1).
+    #[serde(default = "default_reliability")]
+    pub reliability: f64,
+    /// The load rotates with the shaft (unbalance): then the outer ring rotates relative to the
+    /// load (default false: a fixed-direction load).
+    #[serde(default)]
+    pub rotating_load: bool,
+}
+
+impl Default for LifeSpec {
+    fn default() -> Self {
+        LifeSpec { contamination_factor: None, cleanliness: None, reliability: 90.0, rotating_load: false }
+    }
+}
+
+/// An error in the `life` table, naming its key.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("`life.{key}`: {message}")]
+pub struct LifeSpecError {
+    /// Key inside the table.
+    pub key: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl LifeSpec {
+    /// Check the table.
+    pub fn check(&self) -> Result<(), LifeSpecError> {
+        let e = |key: &str, m: &str| Err(LifeSpecError { key: key.into(), message: m.into() });
+        if self.contamination_factor.is_some() && self.cleanliness.is_some() {
+            return e("contamination_factor", "give `contamination_factor` or `cleanliness`, not both");
+        }
+        if let Some(c) = self.contamination_factor
+            && !(0.0..=1.0).contains(&c)
+        {
+            return e("contamination_factor", "must be in 0 … 1 (ISO 281 e_C)");
+        }
+        if !(90.0..=99.95).contains(&self.reliability) {
+            return e("reliability", "must be 90 … 99.95 (%)");
+        }
+        Ok(())
+    }
+}
+
+/// The life of a bearing at one operating point (the `life` output of `raceway quasistatic`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct BearingLife {
+    /// ISO 281 C (N).
+    pub dynamic_load_rating_n: f64,
+    /// ISO 76 C0 (N).
+    pub static_load_rating_n: f64,
+    /// C_u (N).
+    pub fatigue_load_limit_n: f64,
+    /// Radial load F_r (N).
+    pub radial_load_n: f64,
+    /// Axial load F_a (N).
+    pub axial_load_n: f64,
+    /// P (N).
+    pub equivalent_load_n: f64,
+    /// L10 (Mrev).
+    pub basic_rating_life_mrev: f64,
+    /// L10h (h).
+    pub basic_rating_life_h: f64,
+    /// L_nm = a1 a_ISO L10 (Mrev).
+    pub modified_rating_life_mrev: f64,
+    /// ISO/TS 16281 reference life L10r (Mrev), from the internal loads.
+    pub reference_rating_life_mrev: f64,
+    /// L10r in hours.
+    pub reference_rating_life_h: f64,
+    /// κ = ν/ν1.
+    pub viscosity_ratio: f64,
+    /// a_ISO.
+    pub a_iso: f64,
+    /// The modified-life details.
+    pub modified: ModifiedLife,
+    /// The reference-life details (ring capacities, equivalent loads, ring lives).
+    pub reference: ReferenceLife,
+}
+
+/// The ISO 281 numbers of the geometry.
+pub fn rating_geometry(g: &BearingGeometry) -> RatingGeometry {
+    RatingGeometry {
+        rows: 1,
+        elements: g.ball_count,
+        element_diameter: g.ball_diameter,
+        pitch_diameter: g.pitch_diameter,
+        contact_angle: g.free_contact_angle,
+        roller_length: 0.0,
+    }
+}
+
+/// The life of bearing `g` at solution `s` with the `life` table `spec`.
+pub fn bearing_life(
+    g: &BearingGeometry,
+    s: &QuasiStaticSolution,
+    spec: &LifeSpec,
+) -> Result<BearingLife, LifeError> {
+    let rg = rating_geometry(g);
+    let c = dynamic_rating_ball(&rg)?;
+    let c0 = static_rating_ball(&rg)?;
+    let cu = fatigue_load_limit(ContactKind::Point, c0, g.pitch_diameter);
+    let fa = s.reaction[0].abs();
+    let fr = s.reaction[1].hypot(s.reaction[2]);
+    let p = equivalent_load_ball(
+        fr,
+        fa,
+        g.free_contact_angle,
+        1,
+        g.ball_count,
+        g.ball_diameter,
+        Arrangement::Single,
+    )?;
+    let l10 = basic_rating_life_mrev(ContactKind::Point, c, p);
+    let rpm = s.shaft_speed.abs() * 30.0 / std::f64::consts::PI;
+    let nu = g.lubricant.viscosity.value() / g.lubricant.density.value() * 1e6;
+    let kappa = nu / raceway_tribology::life::modified::rated_viscosity(rpm, g.pitch_diameter);
+    let e_c = match (spec.contamination_factor, spec.cleanliness) {
+        (Some(e), _) => e,
+        (None, Some(level)) => contamination_factor(level, kappa, g.pitch_diameter),
+        (None, None) => {
+            if g.pitch_diameter < 0.1 {
+                0.55
+            } else {
+                0.7
+            }
+        }
+    };
+    let modified =
+        modified_life(ContactKind::Point, l10, nu, rpm, g.pitch_diameter, cu, p, e_c, spec.reliability);
+    let cap = capacities_from_rating_ball(c, &rg, g.inner_conformity, g.outer_conformity);
+    let qi: Vec<f64> = s.balls.iter().map(|b| b.load_inner).collect();
+    let qo: Vec<f64> = s.balls.iter().map(|b| b.load_outer).collect();
+    let inner = RingLoading { capacity: cap.inner, loads: &qi, laminae: 1, rotating: !spec.rotating_load };
+    let outer = RingLoading { capacity: cap.outer, loads: &qo, laminae: 1, rotating: spec.rotating_load };
+    let reference = reference_rating_life(ContactKind::Point, &inner, &outer);
+    Ok(BearingLife {
+        dynamic_load_rating_n: c,
+        static_load_rating_n: c0,
+        fatigue_load_limit_n: cu,
+        radial_load_n: fr,
+        axial_load_n: fa,
+        equivalent_load_n: p,
+        basic_rating_life_mrev: l10,
+        basic_rating_life_h: life_hours(l10, rpm),
+        modified_rating_life_mrev: modified.life_mrev,
+        reference_rating_life_mrev: reference.life_mrev,
+        reference_rating_life_h: life_hours(reference.life_mrev, rpm),
+        viscosity_ratio: modified.kappa,
+        a_iso: modified.a_iso,
+        modified,
+        reference,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::tests::table2;
+    use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating, RingDof};
+
+    const RPM: f64 = std::f64::consts::PI / 30.0;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    fn solve(dofs: [RingDof; 5], rpm: f64) -> (BearingGeometry, QuasiStaticSolution) {
+        let g = table2(12, 65.004);
+        let jh = JonesHarris::new(g.clone(), 1.0, JonesHarrisOptions::default());
+        let s = jh.solve(&Operating { speed: rpm * RPM, dofs }).unwrap();
+        (g, s)
+    }
+
+    #[test]
+    fn table2_axial_life_matches_the_worked_example() {
+        // notes-2 §3.8 at 1180 N, 5400 rpm: C 36 502, P 1547.6, L10 13 121 Mrev = 40 498 h,
+        // κ 4.43 → a_ISO 50, L10m = 656 070 Mrev; ISO/TS L10r = 15 790 Mrev (P_ref 1455 N)
+        let (g, s) = solve(Operating::axial(1180.0, 0.0).dofs, 5400.0);
+        let l = bearing_life(&g, &s, &LifeSpec::default()).unwrap();
+        assert!(rel(l.dynamic_load_rating_n, 36_502.0) < 3e-5);
+        assert!(rel(l.equivalent_load_n, 1547.6) < 1e-4 && l.radial_load_n < 1e-6, "{l:?}");
+        assert!(
+            rel(l.basic_rating_life_mrev, 13_121.0) < 5e-4 && rel(l.basic_rating_life_h, 40_498.0) < 5e-4
+        );
+        assert!((l.viscosity_ratio - 4.43).abs() < 0.005 && l.a_iso == 50.0);
+        assert!(rel(l.modified_rating_life_mrev, 656_070.0) < 1e-3);
+        // our Jones–Harris loads equal the notes' (308.71 / 321.35 N) to their printed digits
+        assert!(rel(l.reference_rating_life_mrev, 15_790.0) < 2e-3, "{}", l.reference_rating_life_mrev);
+        // pure axial load: the reference life is the basic life within the ISO 281 Y table's
+        // margin (P_ref/P = 0.94; both the ISO 281 and the ISO/TS numbers are the standards')
+        let ratio = l.reference_rating_life_mrev / l.basic_rating_life_mrev;
+        assert!((ratio - 1.203).abs() < 0.005, "{ratio}");
+    }
+
+    #[test]
+    fn static_axial_reference_life_matches_the_notes() {
+        // notes-2 §3.8, static: α 17.977°, Q 318.61 N → L10r 14 674 Mrev
+        let (g, s) = solve(Operating::axial(1180.0, 0.0).dofs, 0.0);
+        let l = bearing_life(&g, &s, &LifeSpec::default()).unwrap();
+        assert!(rel(l.reference_rating_life_mrev, 14_674.0) < 2e-3, "{}", l.reference_rating_life_mrev);
+        assert_eq!(l.basic_rating_life_h, f64::INFINITY);
+    }
+
+    #[test]
+    fn tilt_lowers_the_reference_life() {
+        // a misaligned ring (radial position held, 1 mrad about y) under the same 1180 N axial
+        let mut dofs = Operating::axial(1180.0, 0.0).dofs;
+        let (g, s0) = solve(dofs, 5400.0);
+        dofs[1] = RingDof::Displacement(0.0);
+        dofs[2] = RingDof::Displacement(0.0);
+        dofs[3] = RingDof::Displacement(1e-3);
+        let (_, s1) = solve(dofs, 5400.0);
+        let (l0, l1) = (
+            bearing_life(&g, &s0, &LifeSpec::default()).unwrap(),
+            bearing_life(&g, &s1, &LifeSpec::default()).unwrap(),
+        );
+        assert!(rel(l1.axial_load_n, 1180.0) < 1e-6);
+        let ratio = l1.reference_rating_life_mrev / l0.reference_rating_life_mrev;
+        // regression: 0.280 (held radially, the tilt also brings a radial reaction)
+        assert!((ratio - 0.2800).abs() < 1e-3, "{ratio}");
+    }
+
+    #[test]
+    fn life_against_axial_preload_of_a_radially_loaded_pair() {
+        // a back-to-back pair under 4 kN radial load at rest shares it equally; each bearing's
+        // axial position is held at the interference δ (δ < 0: axial play, each bearing's half
+        // of the pair's play). The pair's life (L^−e summed over two equal bearings) is
+        // L·2^(−9/10): the same optimum in δ. Found (regression, not the issue's expectation):
+        // the optimum is at ≈ 40 µm axial play, not at a light preload — see VALIDATION.md.
+        let life = |delta: f64| {
+            let dofs = [
+                RingDof::Displacement(delta),
+                RingDof::Force(2000.0),
+                RingDof::Force(0.0),
+                RingDof::Force(0.0),
+                RingDof::Force(0.0),
+            ];
+            let (g, s) = solve(dofs, 0.0);
+            bearing_life(&g, &s, &LifeSpec::default()).unwrap().reference_rating_life_mrev
+        };
+        let deltas = [-60e-6, -40e-6, -20e-6, 0.0, 5e-6, 10e-6, 20e-6, 40e-6];
+        let lives: Vec<f64> = deltas.iter().map(|&d| life(d)).collect();
+        let best = (0..lives.len()).max_by(|&i, &j| lives[i].total_cmp(&lives[j])).unwrap();
+        assert_eq!(deltas[best], -40e-6, "{lives:?}");
+        // heavy preload is much worse than zero clearance, which is worse than the optimum
+        assert!(lives[7] < 0.4 * lives[3] && lives[3] < 0.8 * lives[1], "{lives:?}");
+        // regression values (Mrev) at 40 µm play, 0 and 40 µm preload
+        for (k, want) in [(1, 4323.3), (3, 3381.5), (7, 1134.9)] {
+            assert!(rel(lives[k], want) < 1e-3, "{k}: {}", lives[k]);
+        }
+    }
+
+    #[test]
+    fn bad_life_tables_name_their_key() {
+        let s = LifeSpec { contamination_factor: Some(1.5), ..Default::default() };
+        assert_eq!(s.check().unwrap_err().key, "contamination_factor");
+        let s = LifeSpec { reliability: 80.0, ..Default::default() };
+        assert_eq!(s.check().unwrap_err().key, "reliability");
+        let s = LifeSpec {
+            contamination_factor: Some(0.5),
+            cleanliness: Some(Cleanliness::High),
+            ..Default::default()
+        };
+        assert!(s.check().is_err());
+        let t: LifeSpec = toml::from_str("cleanliness = \"normal\"").unwrap();
+        assert_eq!(t.cleanliness, Some(Cleanliness::Normal));
+        assert!(toml::from_str::<LifeSpec>("contamination = 0.5").is_err());
+    }
+}
