@@ -7,6 +7,8 @@
 //! - [`quasistatic`]: the Jones–Harris quasi-static model at speed (§3.2);
 //! - [`rating_life`]: ISO 281 / ISO/TS 16281 lives at a quasi-static solution
 //!   (`raceway_tribology::life`);
+//! - [`friction_loss`]: friction torque, power loss by mechanism and heat split at a
+//!   quasi-static solution (`raceway_tribology::friction`);
 //! - [`dynamics`]: the dynamic bearing (paper Eqs. 1–32): balls and cage as rigid bodies, the
 //!   ball–race, ball–pocket and cage–land contact elements, the initial state from Jones–Harris;
 //! - [`traction_equilibrium`]: the steady state of a ball under pure axial load with its friction
@@ -25,6 +27,7 @@ pub mod broad_phase;
 pub mod component;
 mod component_made;
 pub mod dynamics;
+pub mod friction_loss;
 pub mod geometry;
 pub mod prepared;
 pub mod quasistatic;

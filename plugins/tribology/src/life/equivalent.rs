@@ -119,6 +119,27 @@ pub fn equivalent_load_ball(
     Ok(if fa > f.e * fr { f.x * fr + f.y * fa } else { fr })
 }
 
+/// ISO 76 equivalent static load P0 = max(F_r, X0 F_r + Y0 F_a) (N) of a single-row radial
+/// ball bearing: X0 = 0.6, Y0 = 0.5 at 0°; X0 = 0.5 with Y0 = 0.46 (15°) and 0.38 (25°) [C],
+/// 0.42 (20°), 0.33 (30°), 0.29 (35°), 0.26 (40°), 0.22 (45°) [M], linear in α between rows.
+pub fn equivalent_static_load_ball(fr: f64, fa: f64, alpha: f64) -> Result<f64, LifeError> {
+    let (fr, fa, deg) = (fr.abs(), fa.abs(), alpha.to_degrees());
+    if deg.abs() < 1e-9 {
+        return Ok(fr.max(0.6 * fr + 0.5 * fa));
+    }
+    if !(15.0 - 1e-9..=45.0 + 1e-9).contains(&deg) {
+        return Err(LifeError::OutOfRange(format!(
+            "contact angle {deg:.2}°: ISO 76 X0/Y0 are implemented for 0° and 15° … 45°"
+        )));
+    }
+    let y0 = interpolate(
+        &[15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0],
+        &[0.46, 0.42, 0.38, 0.33, 0.29, 0.26, 0.22],
+        deg,
+    );
+    Ok(fr.max(0.5 * fr + y0 * fa))
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::rel;
@@ -149,6 +170,9 @@ mod tests {
         let f = single_row_factors(17.5f64.to_radians(), 100.0).unwrap();
         assert!((f.y - 1.0).abs() < 1e-12 && (f.x - 0.435).abs() < 1e-12 && (f.e - 0.565).abs() < 1e-12);
         assert!(single_row_factors(10f64.to_radians(), 1.0).is_err());
+        let p0 = equivalent_static_load_ball(0.0, 1180.0, 15f64.to_radians()).unwrap();
+        assert!((p0 - 542.8).abs() < 1e-9, "notes-2 §4.6: P0 = 0.46 F_a = 542.8 N");
+        assert_eq!(equivalent_static_load_ball(1000.0, 100.0, 25f64.to_radians()).unwrap(), 1000.0);
         let dg = single_row_factors(0.0, 0.689).unwrap();
         assert_eq!((dg.e, dg.x, dg.y), (0.26, 0.56, 1.71));
     }
