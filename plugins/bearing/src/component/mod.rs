@@ -15,24 +15,29 @@
 //! bearing takes thrust that pushes the shaft towards +x (see [`crate::spring`]).
 //!
 //! Files: this one holds the component (its scene table and its `build`); `operating.rs` the
-//! `quasistatic` operating point; `dynamic.rs` the expansion into the dynamic bearing (balls,
+//! `quasistatic` operating point; `outputs.rs` the life and friction at a quasi-static solution
+//! (the `life` and `friction` tables); `dynamic.rs` the expansion into the dynamic bearing (balls,
 //! cage, contact elements); `scene.rs` the reader of a scene's bearings. The spring element is
 //! [`crate::spring_element`], the thrust direction [`crate::thrust`].
 
 mod dynamic;
 mod operating;
+mod outputs;
 mod scene;
 
 pub use crate::spring_element::{BallBearingSpring, SpringOptions};
 pub use crate::thrust::ThrustDirection;
 pub use operating::{QuasiStaticSpec, RingDisplacement, RingLoad};
+pub use outputs::QuasiStaticOutputs;
 pub use scene::{SceneBearing, bearings_in};
 
 use crate::dynamics::equivalent::BallBearingQuasiStatic;
 use crate::dynamics::{DynamicsSpec, PreparedDynamics};
+use crate::friction_loss::FrictionSpec;
 use crate::geometry::{BearingGeometry, CageSpec, GeometryError, GeometrySpec, LubricantSpec};
 use crate::prepared::{Preload, PreparedBearing};
 use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating, RingDof};
+use crate::rating_life::LifeSpec;
 use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibrium};
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::model::{BuildError, BuildPurpose, Component, ModelBuilder};
@@ -76,6 +81,13 @@ pub struct BallBearingComponent {
     /// Jones–Harris operating point (for a dynamic bearing: the initial state).
     #[serde(default)]
     pub quasistatic: QuasiStaticSpec,
+    /// Rating-life settings (e_C, reliability, load rotation), [`crate::rating_life`].
+    #[serde(default)]
+    pub life: LifeSpec,
+    /// Friction and power-loss settings (oil fraction, lubrication, heat split, traction, SKF
+    /// envelope), [`crate::friction_loss`].
+    #[serde(default)]
+    pub friction: FrictionSpec,
     /// Present: the bearing is dynamic — every ball and the cage are bodies (paper Eqs. 1–32,
     /// [`crate::dynamics`]) instead of the 5-DOF spring.
     #[serde(default)]
@@ -223,6 +235,7 @@ impl BallBearingComponent {
 impl Component for BallBearingComponent {
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         let geometry = self.geometry().map_err(build_error)?;
+        self.check_life_friction(&geometry).map_err(build_error)?;
         self.operating(0.0).map_err(build_error)?;
         let Some(node) = &self.node else { return Ok(()) };
         let Some(dy) = &self.dynamics else {

@@ -33,6 +33,7 @@ pub fn bearings_in(loaded: &LoadedScene) -> Result<Vec<SceneBearing>, SceneError
             toml::Value::Table(t).try_into().map_err(|e: toml::de::Error| loaded.error(&key, e.message()))?;
         component
             .geometry()
+            .and_then(|g| component.check_life_friction(&g))
             .and_then(|_| component.operating(0.0))
             .map_err(|e| loaded.error(&format!("{key}.{}", e.key), e.message))?;
         out.push(SceneBearing { key, component });

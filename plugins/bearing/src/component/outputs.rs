@@ -1,0 +1,127 @@
+//! The life and friction of a bearing component at a quasi-static solution: the `life` and
+//! `friction` outputs of `raceway quasistatic` ([`QuasiStaticOutputs`]), with the component's
+//! `life` and `friction` tables checked (errors name the key).
+
+use super::BallBearingComponent;
+use crate::dynamics::Guide;
+use crate::friction_loss::{BearingFriction, bearing_friction};
+use crate::geometry::{BearingGeometry, GeometryError};
+use crate::quasistatic::QuasiStaticSolution;
+use crate::rating_life::{BearingLife, bearing_life};
+use raceway_tribology::traction::{Adore, AdoreParams, Lubricant, TractionLaw};
+use serde::Serialize;
+use std::sync::Arc;
+
+/// What `raceway quasistatic` adds per bearing: its life and its friction.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct QuasiStaticOutputs {
+    /// Rating lives.
+    pub life: BearingLife,
+    /// Friction torque, power loss by mechanism, heat split, Palmgren/SKF estimates.
+    pub friction: BearingFriction,
+}
+
+impl BallBearingComponent {
+    /// Check the `life` and `friction` tables (keys relative to the component).
+    pub fn check_life_friction(&self, g: &BearingGeometry) -> Result<(), GeometryError> {
+        self.life
+            .check()
+            .map_err(|e| GeometryError { key: format!("life.{}", e.key), message: e.message })?;
+        self.friction
+            .check(g.pitch_diameter)
+            .map_err(|e| GeometryError { key: format!("friction.{}", e.key), message: e.message })
+    }
+
+    /// The ball–race traction law of the spin loss: `friction.traction`, else the dynamic
+    /// bearing's `dynamics.traction`, else `adore` with the notes' coefficients; given the
+    /// bearing's lubricant where the law's own table leaves it out.
+    fn friction_traction(&self, g: &BearingGeometry) -> Arc<dyn TractionLaw> {
+        let law = match (&self.friction.traction, &self.dynamics) {
+            (Some(l), _) => l.clone(),
+            (None, Some(d)) => d.traction.clone(),
+            (None, None) => {
+                Arc::new(Adore::new(AdoreParams::default()).expect("default ADORE parameters are valid"))
+            }
+        };
+        let lubricant = Lubricant {
+            viscosity: g.lubricant.viscosity.value(),
+            pressure_viscosity: g.lubricant.pressure_viscosity.value(),
+        };
+        law.for_lubricant(&lubricant).unwrap_or(law)
+    }
+
+    /// The life and friction of this bearing at solution `s` (of its own Jones–Harris model).
+    pub fn quasistatic_outputs(&self, s: &QuasiStaticSolution) -> Result<QuasiStaticOutputs, GeometryError> {
+        let g = self.geometry()?;
+        self.check_life_friction(&g)?;
+        let life = bearing_life(&g, s, &self.life)
+            .map_err(|e| GeometryError { key: "life".into(), message: e.to_string() })?;
+        let guide = self.dynamics.as_ref().map_or(Guide::Outer, |d| d.land.guide);
+        let friction = bearing_friction(&g, s, &self.friction, self.friction_traction(&g).as_ref(), guide)
+            .map_err(|e| GeometryError { key: "friction".into(), message: e.to_string() })?;
+        Ok(QuasiStaticOutputs { life, friction })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TABLE2: &str = r#"
+name = "left"
+[geometry]
+ball_count = 12
+ball_diameter = "12.3 mm"
+pitch_diameter = "65.004 mm"
+contact_angle = "15 deg"
+inner_conformity = 0.52
+outer_conformity = 0.53
+[quasistatic]
+load = { axial = "1180 N" }
+speed = "5400 rpm"
+"#;
+
+    fn component(extra: &str) -> BallBearingComponent {
+        toml::from_str(&format!("{TABLE2}{extra}")).unwrap()
+    }
+
+    #[test]
+    fn outputs_of_the_table2_bearing() {
+        let c = component("[life]\ncontamination_factor = 0.2\n[friction]\noil_fraction = 0.1\n");
+        let s = c
+            .jones_harris()
+            .unwrap()
+            .solve(&c.operating(5400.0 * std::f64::consts::PI / 30.0).unwrap())
+            .unwrap();
+        let o = c.quasistatic_outputs(&s).unwrap();
+        // notes-2 §3.8 e_C = 0.2: a_ISO 15.8; §4.6 drag 13.4 W at X = 0.1
+        assert!((o.life.a_iso - 15.8).abs() < 0.05, "{}", o.life.a_iso);
+        assert!((o.friction.parts.drag_w - 13.4).abs() < 0.06);
+        let json = serde_json::to_value(&o).unwrap();
+        for key in [
+            "dynamic_load_rating_n",
+            "equivalent_load_n",
+            "basic_rating_life_mrev",
+            "basic_rating_life_h",
+            "modified_rating_life_mrev",
+            "reference_rating_life_mrev",
+            "viscosity_ratio",
+            "a_iso",
+        ] {
+            assert!(json["life"][key].is_number(), "{key}");
+        }
+        assert!(
+            json["friction"]["torque_n_m"].is_number() && json["friction"]["parts"]["drag_w"].is_number()
+        );
+    }
+
+    #[test]
+    fn bad_tables_name_their_key() {
+        let c = component("[life]\nreliability = 50.0\n");
+        let s = c.jones_harris().unwrap().solve(&c.operating(0.0).unwrap()).unwrap();
+        assert_eq!(c.quasistatic_outputs(&s).unwrap_err().key, "life.reliability");
+        let c = component("[friction]\nring_heat_share = 1.5\n");
+        assert_eq!(c.quasistatic_outputs(&s).unwrap_err().key, "friction.ring_heat_share");
+        assert!(toml::from_str::<BallBearingComponent>(&format!("{TABLE2}[life]\ne_c = 0.3\n")).is_err());
+    }
+}
