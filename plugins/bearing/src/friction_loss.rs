@@ -405,6 +405,33 @@ mod tests {
     }
 
     #[test]
+    fn physics_against_palmgren_and_skf_across_speed_and_load() {
+        // VALIDATION.md: the physics terms (no cage in this geometry) against Palmgren (oil–air
+        // f0 = 1.65) and the SKF structure (unconfirmed 72 B constants, d 45 / D 85 mm), torques
+        // in N mm; regression values
+        let spec = FrictionSpec {
+            bore: Some(Length::si(45e-3)),
+            outside_diameter: Some(Length::si(85e-3)),
+            ..Default::default()
+        };
+        for (rpm, fa, physics, palmgren, skf) in [
+            (2000.0, 1180.0, 59.3, 96.7, 101.2),
+            (5400.0, 1180.0, 121.6, 167.1, 161.1),
+            (10000.0, 1180.0, 201.5, 241.0, 266.5),
+            (5400.0, 300.0, 77.1, 149.0, 106.0),
+            (5400.0, 3000.0, 180.8, 220.3, 262.5),
+        ] {
+            let f = run(fa, rpm, &spec);
+            let got = [f.torque_n_m, f.palmgren.torque_n_m, f.skf.unwrap().torque_n_m].map(|t| t * 1e3);
+            for (g, w) in got.iter().zip([physics, palmgren, skf]) {
+                assert!((g - w).abs() < 0.06, "{rpm} rpm, {fa} N: {got:?}");
+            }
+            // the physics terms (no churning, no cage here) stay below both catalogue estimates
+            assert!(got[0] < got[1] && got[0] < got[2], "{rpm} rpm, {fa} N: {got:?}");
+        }
+    }
+
+    #[test]
     fn bad_friction_tables_name_their_key() {
         let s = FrictionSpec { oil_fraction: 2.0, ..Default::default() };
         assert_eq!(s.check(0.065).unwrap_err().key, "oil_fraction");
