@@ -204,17 +204,21 @@ pub struct BearingFriction {
     pub skf: Option<SkfTorque>,
 }
 
-/// The central film (m) of a contact, Hamrock–Dowson, as the solution's inner film.
-fn film(g: &BearingGeometry, inner: bool, cos_a: f64, q: f64, u: f64) -> f64 {
-    match g.contact(inner, cos_a) {
-        Ok(h) if q > 0.0 && u > 0.0 => {
-            let l = &g.lubricant;
-            DimensionlessGroups::new(&h, q, u, l.viscosity.value(), l.pressure_viscosity.value())
-                .central_film()
-                * h.rx
-        }
-        _ => 0.0,
+/// The Hamrock–Dowson central film (m) of a contact of radius `rx` under `q` at entrainment
+/// `u`, its ellipticity k = a/b from the solution's semi-axes (the groups built directly: no
+/// second Hertz solution).
+fn film(g: &BearingGeometry, rx: f64, ab: (f64, f64), q: f64, u: f64) -> f64 {
+    if q <= 0.0 || u <= 0.0 || ab.1 <= 0.0 {
+        return 0.0;
     }
+    let (l, ep) = (&g.lubricant, g.e_prime);
+    let groups = DimensionlessGroups {
+        speed: l.viscosity.value() * u / (ep * rx),
+        material: l.pressure_viscosity.value() * ep,
+        load: q / (ep * rx * rx),
+        ellipticity: ab.0 / ab.1,
+    };
+    groups.central_film() * rx
 }
 
 /// Friction of bearing `g` at solution `s` with the table `spec`, the traction law `law` and
@@ -249,7 +253,8 @@ pub fn bearing_friction(
                 if q <= 0.0 {
                     return ContactFriction { spin_rad_s: spin, entrainment_m_s: u, ..Default::default() };
                 }
-                let h = film(g, inner, cos_a, q, u);
+                let rx = 0.5 * d * if inner { 1.0 - d * cos_a / dm } else { 1.0 + d * cos_a / dm };
+                let h = film(g, rx, ab, q, u);
                 let c = SlipContact {
                     load: q,
                     a: ab.0,
@@ -260,7 +265,6 @@ pub fn bearing_friction(
                     film: h,
                 };
                 let slip = slip_loss(law, &c, SlipQuadrature::default()).power_w;
-                let rx = 0.5 * d * if inner { 1.0 - d * cos_a / dm } else { 1.0 + d * cos_a / dm };
                 let fr = rolling_resistance(q, rx, 2.0 * ab.0, u, eta, alpha_p, g.e_prime);
                 let out = ContactFriction {
                     spin_rad_s: spin,
@@ -350,6 +354,19 @@ mod tests {
     use raceway_tribology::traction::{Adore, AdoreParams};
 
     const RPM: f64 = std::f64::consts::PI / 30.0;
+
+    #[test]
+    fn film_from_the_semi_axes_is_the_solutions_film() {
+        let g = table2(12, 65.004);
+        let jh = JonesHarris::new(g.clone(), 1.0, JonesHarrisOptions::default());
+        let s = jh.solve(&Operating::axial(1180.0, 5400.0 * RPM)).unwrap();
+        let b = &s.balls[0];
+        let ci = b.contact_angle_inner.cos();
+        let u = (s.shaft_speed - b.orbital_speed).abs() * 0.5 * (g.pitch_diameter - g.ball_diameter * ci);
+        let rx = 0.5 * g.ball_diameter * (1.0 - g.ball_diameter * ci / g.pitch_diameter);
+        let h = film(&g, rx, b.semi_axes_inner, b.load_inner, u);
+        assert!((h / b.film_central_inner.unwrap() - 1.0).abs() < 1e-9, "{h}");
+    }
 
     fn run(fa: f64, rpm: f64, spec: &FrictionSpec) -> BearingFriction {
         let g = table2(12, 65.004);

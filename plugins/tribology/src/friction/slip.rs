@@ -7,7 +7,7 @@
 //! Quadrature: elliptic polar coordinates x = bρ cos θ, y = aρ sin θ, ρ = sin φ, which turns
 //! p dA into p0 a b sin φ cos²φ dφ dθ (smooth at the edge); midpoint rule with
 //! [`SlipQuadrature`] points, one batched call of the traction law per contact. The default
-//! (12 × 24) reproduces the Coulomb spin moment (3/8) μ Q a 𝓔(e) to 0.1 % (tested).
+//! (6 × 24) reproduces the Coulomb spin moment (3/8) μ Q a 𝓔(e) to 0.1 % (tested).
 //!
 //! The groove's differential (Heathcote) slip across the major axis is not included: the slip
 //! field is that of the contact plane, as in the notes' §4.5 example.
@@ -26,7 +26,7 @@ pub struct SlipQuadrature {
 
 impl Default for SlipQuadrature {
     fn default() -> Self {
-        SlipQuadrature { radial: 12, angular: 24 }
+        SlipQuadrature { radial: 6, angular: 24 }
     }
 }
 
@@ -63,21 +63,24 @@ pub struct SlipLoss {
 
 /// The slip power of `c` with `law`.
 pub fn slip_loss(law: &dyn TractionLaw, c: &SlipContact, quad: SlipQuadrature) -> SlipLoss {
-    if c.load <= 0.0 || c.a <= 0.0 || c.b <= 0.0 {
+    // no load, or a slip below 1 nm/s anywhere on the ellipse (a loss under μ Q · 1e-9 W: the
+    // outer contact of outer-raceway control, whose spin is round-off)
+    let vmax = c.centre_slip[0].hypot(c.centre_slip[1]) + c.spin.abs() * c.a.max(c.b);
+    if c.load <= 0.0 || c.a <= 0.0 || c.b <= 0.0 || vmax < 1e-9 {
         return SlipLoss::default();
     }
     let p0 = 3.0 * c.load / (2.0 * std::f64::consts::PI * c.a * c.b);
     let (nr, nt) = (quad.radial.max(1), quad.angular.max(3));
     let (dphi, dth) = (std::f64::consts::FRAC_PI_2 / nr as f64, 2.0 * std::f64::consts::PI / nt as f64);
+    let trig: Vec<(f64, f64)> = (0..nt).map(|k| ((k as f64 + 0.5) * dth).sin_cos()).collect();
     let mut inputs = Vec::with_capacity(nr * nt);
     let mut points = Vec::with_capacity(nr * nt);
     for i in 0..nr {
         let phi = (i as f64 + 0.5) * dphi;
-        let (rho, cphi) = (phi.sin(), phi.cos());
+        let (rho, cphi) = phi.sin_cos();
         let w = p0 * c.a * c.b * rho * cphi * cphi * dphi * dth;
-        for k in 0..nt {
-            let th = (k as f64 + 0.5) * dth;
-            let (x, y) = (c.b * rho * th.cos(), c.a * rho * th.sin());
+        for &(sn, cs) in &trig {
+            let (x, y) = (c.b * rho * cs, c.a * rho * sn);
             let v = [c.centre_slip[0] - c.spin * y, c.centre_slip[1] + c.spin * x];
             inputs.push(TractionInput {
                 slip_velocity: v,

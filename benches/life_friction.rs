@@ -1,0 +1,85 @@
+//! Life and friction benchmarks (issue 16: life and friction add under 5 % to a quasi-static
+//! solve).
+//!
+//! `life_friction/{solve,life,friction}`: one Jones–Harris solve of the Table-2 left bearing
+//! (12 balls, 1180 N axial, 5400 rpm, outer control), then the rating lives
+//! (`rating_life::bearing_life`) and the friction (`friction_loss::bearing_friction`, ADORE
+//! traction, 6 × 24 ellipse points per contact) at that solution. A printed line gives the
+//! ratios (life + friction)/solve.
+//!
+//! Run `cargo bench --bench life_friction` (add `-- --quick` for a short run).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use raceway_bearing::dynamics::Guide;
+use raceway_bearing::friction_loss::{FrictionSpec, bearing_friction};
+use raceway_bearing::geometry::{BearingGeometry, GeometrySpec};
+use raceway_bearing::rating_life::{LifeSpec, bearing_life};
+use raceway_bearing::{JonesHarris, JonesHarrisOptions, Operating};
+use raceway_core::units::{Angle, Length};
+use raceway_tribology::hertz::HertzMethod;
+use raceway_tribology::traction::{Adore, AdoreParams};
+use std::f64::consts::PI;
+use std::hint::black_box;
+use std::time::Instant;
+
+fn left_bearing() -> BearingGeometry {
+    let spec = GeometrySpec {
+        ball_count: 12,
+        ball_diameter: Length::si(12.3e-3),
+        pitch_diameter: Length::si(65.004e-3),
+        contact_angle: Some(Angle::si(15f64.to_radians())),
+        diametral_clearance: None,
+        inner_conformity: 0.52,
+        outer_conformity: 0.53,
+        inner_race_clearance: None,
+        outer_race_clearance: None,
+    };
+    BearingGeometry::new(&spec, None, None, None, None, HertzMethod::Exact).expect("Table-2 geometry")
+}
+
+fn mean_seconds(n: usize, mut f: impl FnMut()) -> f64 {
+    let t = Instant::now();
+    for _ in 0..n {
+        f();
+    }
+    t.elapsed().as_secs_f64() / n as f64
+}
+
+fn bench(c: &mut Criterion) {
+    let g = left_bearing();
+    let jh = JonesHarris::new(g.clone(), 1.0, JonesHarrisOptions::default());
+    let op = Operating::axial(1180.0, 5400.0 * PI / 30.0);
+    let s = jh.solve(&op).expect("Jones–Harris solve");
+    let law = Adore::new(AdoreParams::default()).expect("ADORE");
+    let (life_spec, friction_spec) = (LifeSpec::default(), FrictionSpec::default());
+    let mut group = c.benchmark_group("life_friction");
+    group.bench_function("solve", |b| b.iter(|| black_box(jh.solve(black_box(&op)).unwrap())));
+    group.bench_function("life", |b| {
+        b.iter(|| black_box(bearing_life(&g, black_box(&s), &life_spec).unwrap()))
+    });
+    group.bench_function("friction", |b| {
+        b.iter(|| black_box(bearing_friction(&g, black_box(&s), &friction_spec, &law, Guide::Outer).unwrap()))
+    });
+    group.finish();
+    let solve = mean_seconds(20, || {
+        black_box(jh.solve(&op).unwrap());
+    });
+    let life = mean_seconds(2000, || {
+        black_box(bearing_life(&g, &s, &life_spec).unwrap());
+    });
+    let friction = mean_seconds(200, || {
+        black_box(bearing_friction(&g, &s, &friction_spec, &law, Guide::Outer).unwrap());
+    });
+    println!(
+        "life_friction: solve {:.3} ms, life {:.2} µs ({:.2} %), friction {:.1} µs ({:.2} %), together {:.2} % of a solve",
+        solve * 1e3,
+        life * 1e6,
+        100.0 * life / solve,
+        friction * 1e6,
+        100.0 * friction / solve,
+        100.0 * (life + friction) / solve
+    );
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
