@@ -12,13 +12,17 @@ use raceway_tribology::traction::{Adore, AdoreParams, Lubricant, TractionLaw};
 use serde::Serialize;
 use std::sync::Arc;
 
-/// What `raceway quasistatic` adds per bearing: its life and its friction.
+/// What `raceway quasistatic` adds per bearing: its life and its friction. Each is None (null)
+/// when the bearing is outside the standard's formulas (e.g. γ = D cos α/d_m outside the f_c
+/// table, or a contact angle between 0° and 15°); `note` then says why.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct QuasiStaticOutputs {
     /// Rating lives.
-    pub life: BearingLife,
+    pub life: Option<BearingLife>,
     /// Friction torque, power loss by mechanism, heat split, Palmgren/SKF estimates.
-    pub friction: BearingFriction,
+    pub friction: Option<BearingFriction>,
+    /// Why a part is missing.
+    pub note: Option<String>,
 }
 
 impl BallBearingComponent {
@@ -54,12 +58,14 @@ impl BallBearingComponent {
     pub fn quasistatic_outputs(&self, s: &QuasiStaticSolution) -> Result<QuasiStaticOutputs, GeometryError> {
         let g = self.geometry()?;
         self.check_life_friction(&g)?;
-        let life = bearing_life(&g, s, &self.life)
-            .map_err(|e| GeometryError { key: "life".into(), message: e.to_string() })?;
         let guide = self.dynamics.as_ref().map_or(Guide::Outer, |d| d.land.guide);
-        let friction = bearing_friction(&g, s, &self.friction, self.friction_traction(&g).as_ref(), guide)
-            .map_err(|e| GeometryError { key: "friction".into(), message: e.to_string() })?;
-        Ok(QuasiStaticOutputs { life, friction })
+        let life = bearing_life(&g, s, &self.life);
+        let friction = bearing_friction(&g, s, &self.friction, self.friction_traction(&g).as_ref(), guide);
+        let note = match (&life, &friction) {
+            (Err(e), _) | (_, Err(e)) => Some(format!("life/friction not rated: {e}")),
+            _ => None,
+        };
+        Ok(QuasiStaticOutputs { life: life.ok(), friction: friction.ok(), note })
     }
 }
 
@@ -95,8 +101,10 @@ speed = "5400 rpm"
             .unwrap();
         let o = c.quasistatic_outputs(&s).unwrap();
         // notes-2 §3.8 e_C = 0.2: a_ISO 15.8; §4.6 drag 13.4 W at X = 0.1
-        assert!((o.life.a_iso - 15.8).abs() < 0.05, "{}", o.life.a_iso);
-        assert!((o.friction.parts.drag_w - 13.4).abs() < 0.06);
+        let (life, friction) = (o.life.as_ref().unwrap(), o.friction.as_ref().unwrap());
+        assert!((life.a_iso - 15.8).abs() < 0.05, "{}", life.a_iso);
+        assert!((friction.parts.drag_w - 13.4).abs() < 0.06);
+        assert!(o.note.is_none());
         let json = serde_json::to_value(&o).unwrap();
         for key in [
             "dynamic_load_rating_n",
@@ -123,5 +131,12 @@ speed = "5400 rpm"
         let c = component("[friction]\nring_heat_share = 1.5\n");
         assert_eq!(c.quasistatic_outputs(&s).unwrap_err().key, "friction.ring_heat_share");
         assert!(toml::from_str::<BallBearingComponent>(&format!("{TABLE2}[life]\ne_c = 0.3\n")).is_err());
+        // a 10° bearing has no ISO 281 X/Y here: no life, no friction estimate, and a note
+        let c = component("").clone();
+        let mut c10 = c.clone();
+        c10.geometry.contact_angle = Some(raceway_core::units::Angle::si(10f64.to_radians()));
+        let s = c10.jones_harris().unwrap().solve(&c10.operating(0.0).unwrap()).unwrap();
+        let o = c10.quasistatic_outputs(&s).unwrap();
+        assert!(o.life.is_none() && o.note.unwrap().contains("10.00°"));
     }
 }
