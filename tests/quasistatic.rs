@@ -50,8 +50,41 @@ fn quasistatic_json_shape_and_jones_harris_rows() {
     let b = &v["bearings"][0];
     let mut keys: Vec<&String> = b.as_object().unwrap().keys().collect();
     keys.sort();
-    assert_eq!(keys, ["balls", "cage_speed_rad_s", "name", "ring_displacement", "stiffness"]);
+    assert_eq!(
+        keys,
+        [
+            "balls",
+            "cage_speed_rad_s",
+            "friction",
+            "life",
+            "life_friction_note",
+            "name",
+            "ring_displacement",
+            "stiffness"
+        ]
+    );
     assert_eq!(b["name"], "left");
+    // issue 16: the life of notes-2 §3.8 (C 36 502 N, P 1547.6 N, L10 13 121 Mrev = 40 498 h,
+    // κ 4.43 → a_ISO 50, ISO/TS L10r 15 790 Mrev) and the friction's parts
+    let l = &b["life"];
+    for (key, want, tol) in [
+        ("dynamic_load_rating_n", 36_502.0, 3e-5),
+        ("equivalent_load_n", 1547.6, 1e-4),
+        ("basic_rating_life_mrev", 13_121.0, 5e-4),
+        ("basic_rating_life_h", 40_498.0, 5e-4),
+        ("modified_rating_life_mrev", 656_070.0, 1e-3),
+        ("reference_rating_life_mrev", 15_790.0, 2e-3),
+        ("viscosity_ratio", 4.433, 1e-3),
+        ("a_iso", 50.0, 1e-12),
+    ] {
+        let got = l[key].as_f64().unwrap();
+        assert!((got / want - 1.0).abs() < tol, "life.{key} = {got}, want {want}");
+    }
+    let f = &b["friction"];
+    let parts = ["ball_pocket_w", "cage_land_w", "drag_w", "rolling_resistance_w", "spin_sliding_w"];
+    let sum: f64 = parts.iter().map(|k| f["parts"][k].as_f64().unwrap()).sum();
+    assert!((sum / f["power_w"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    assert!(f["torque_n_m"].as_f64().unwrap() > 0.0 && b["life_friction_note"].is_null());
     let mut rk: Vec<&String> = b["ring_displacement"].as_object().unwrap().keys().collect();
     rk.sort();
     assert_eq!(rk, ["axial_m", "radial_y_m", "radial_z_m", "tilt_y_rad", "tilt_z_rad"]);
