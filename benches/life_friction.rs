@@ -15,7 +15,6 @@ use raceway_bearing::friction_loss::{FrictionSpec, bearing_friction};
 use raceway_bearing::geometry::{BearingGeometry, GeometrySpec};
 use raceway_bearing::rating_life::{LifeSpec, bearing_life};
 use raceway_bearing::{JonesHarris, JonesHarrisOptions, Operating};
-use raceway_core::units::{Angle, Length};
 use raceway_tribology::hertz::HertzMethod;
 use raceway_tribology::traction::{Adore, AdoreParams};
 use std::f64::consts::PI;
@@ -23,17 +22,11 @@ use std::hint::black_box;
 use std::time::Instant;
 
 fn left_bearing() -> BearingGeometry {
-    let spec = GeometrySpec {
-        ball_count: 12,
-        ball_diameter: Length::si(12.3e-3),
-        pitch_diameter: Length::si(65.004e-3),
-        contact_angle: Some(Angle::si(15f64.to_radians())),
-        diametral_clearance: None,
-        inner_conformity: 0.52,
-        outer_conformity: 0.53,
-        inner_race_clearance: None,
-        outer_race_clearance: None,
-    };
+    let spec: GeometrySpec = toml::from_str(
+        "ball_count = 12\nball_diameter = \"12.3 mm\"\npitch_diameter = \"65.004 mm\"\n\
+         contact_angle = \"15 deg\"\ninner_conformity = 0.52\nouter_conformity = 0.53\n",
+    )
+    .expect("Table-2 left geometry");
     BearingGeometry::new(&spec, None, None, None, None, HertzMethod::Exact).expect("Table-2 geometry")
 }
 

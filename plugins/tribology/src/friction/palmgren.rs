@@ -105,24 +105,8 @@ mod tests {
         // 581.9 (jet); f1 = 2.820e-4, M1 = 21.6 N mm; total 312.6 N mm → 176.7 W at 5400 rpm
         let nu = 0.033 / 980.0 * 1e6;
         let p0 = 0.46 * 1180.0;
-        let t = palmgren_torque(
-            PalmgrenType::AngularContact,
-            Lubrication::OilBath,
-            nu,
-            5400.0,
-            65.004e-3,
-            0.0,
-            1180.0,
-            p0,
-            25_155.0,
-        );
-        assert!((t.m0_n_m * 1e3 - 290.9).abs() < 0.06 && (t.m1_n_m * 1e3 - 21.6).abs() < 0.06, "{t:?}");
-        assert!((t.torque_n_m * 1e3 - 312.6).abs() < 0.1);
-        assert!((t.torque_n_m * 5400.0 * std::f64::consts::PI / 30.0 - 176.7).abs() < 0.1);
-        for (lub, want) in
-            [(Lubrication::Grease, 176.3), (Lubrication::OilAir, 145.5), (Lubrication::OilJet, 581.9)]
-        {
-            let t = palmgren_torque(
+        let table2 = |lub| {
+            palmgren_torque(
                 PalmgrenType::AngularContact,
                 lub,
                 nu,
@@ -132,7 +116,16 @@ mod tests {
                 1180.0,
                 p0,
                 25_155.0,
-            );
+            )
+        };
+        let t = table2(Lubrication::OilBath);
+        assert!((t.m0_n_m * 1e3 - 290.9).abs() < 0.06 && (t.m1_n_m * 1e3 - 21.6).abs() < 0.06, "{t:?}");
+        assert!((t.torque_n_m * 1e3 - 312.6).abs() < 0.1);
+        assert!((t.torque_n_m * 5400.0 * std::f64::consts::PI / 30.0 - 176.7).abs() < 0.1);
+        for (lub, want) in
+            [(Lubrication::Grease, 176.3), (Lubrication::OilAir, 145.5), (Lubrication::OilJet, 581.9)]
+        {
+            let t = table2(lub);
             assert!((t.m0_n_m * 1e3 - want).abs() < 0.1, "{lub:?}");
         }
         // low-speed branch is continuous to 1 % at ν n = 2000 (160 ≈ 2000^(2/3) = 158.7)

@@ -150,10 +150,11 @@ pub fn fatigue_load_limit(kind: super::ContactKind, c0: f64, pitch_diameter: f64
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::super::{ContactKind, rel};
     use super::*;
 
+    /// The Table-2 left bearing of notes-2 (12 balls of 12.3 mm, d_m 65.004 mm, 15°).
     pub(crate) fn table2() -> RatingGeometry {
         RatingGeometry {
             rows: 1,
@@ -177,17 +178,22 @@ mod tests {
         assert!(rel(fatigue_load_limit(ContactKind::Point, 25_155.0, g.pitch_diameter), 1143.4) < 1e-3);
     }
 
-    #[test]
-    fn crb70_rating_matches_the_worked_example() {
-        // notes-2 §3.8 CRB-70: γ 0.142857, f_c 87.89, C_r 52 391 N
-        let g = RatingGeometry {
+    /// The notes-2 CRB-70 (15 rollers 10 × 10 mm, d_m 70 mm).
+    pub(crate) fn crb70() -> RatingGeometry {
+        RatingGeometry {
             rows: 1,
             elements: 15,
             element_diameter: 10e-3,
             pitch_diameter: 70e-3,
             contact_angle: 0.0,
             roller_length: 10e-3,
-        };
+        }
+    }
+
+    #[test]
+    fn crb70_rating_matches_the_worked_example() {
+        // notes-2 §3.8 CRB-70: γ 0.142857, f_c 87.89, C_r 52 391 N
+        let g = crb70();
         assert!((fc_roller(g.gamma()).unwrap() - 87.89).abs() < 0.005);
         let c = dynamic_rating_roller(&g).unwrap();
         assert!(rel(c, 52_391.0) < 3e-5, "{c}");

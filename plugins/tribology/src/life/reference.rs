@@ -154,19 +154,9 @@ pub fn reference_rating_life(kind: ContactKind, inner: &RingLoading, outer: &Rin
 
 #[cfg(test)]
 mod tests {
+    use super::super::rating::tests::{crb70, table2};
     use super::super::rel;
     use super::*;
-
-    fn table2() -> RatingGeometry {
-        RatingGeometry {
-            rows: 1,
-            elements: 12,
-            element_diameter: 12.3e-3,
-            pitch_diameter: 65.004e-3,
-            contact_angle: 15f64.to_radians(),
-            roller_length: 0.0,
-        }
-    }
 
     fn equal(kind: ContactKind, cap: ContactCapacities, qi: f64, qo: f64) -> ReferenceLife {
         let (li, lo) = (vec![qi; 12], vec![qo; 12]);
@@ -211,14 +201,7 @@ mod tests {
     fn crb70_lamina_life_matches_the_worked_example() {
         // notes-2 §3.8 CRB-70: LP Q_c 10 606/15 524; ISO/TS 11 621/17 016, q_ci 825 N;
         // 30 laminae, straight roller: 6409 Mrev, with the ISO/TS edge factor 1849 Mrev
-        let g = RatingGeometry {
-            rows: 1,
-            elements: 15,
-            element_diameter: 10e-3,
-            pitch_diameter: 70e-3,
-            contact_angle: 0.0,
-            roller_length: 10e-3,
-        };
+        let g = crb70();
         assert!(rel(lundberg_palmgren_roller(&g, true), 10_606.0) < 2e-4);
         assert!(rel(lundberg_palmgren_roller(&g, false), 15_524.0) < 2e-4);
         let cap = capacities_from_rating_roller(52_391.0, &g);
