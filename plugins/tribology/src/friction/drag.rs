@@ -14,7 +14,7 @@ pub const AIR: (f64, f64) = (1.2, 1.8e-5);
 
 /// Sphere drag coefficient C_D at Reynolds number `re` (clamped to the table's ends).
 pub fn sphere_drag_coefficient(re: f64) -> f64 {
-    let x = re.max(RE[0]).min(RE[11]).ln();
+    let x = re.clamp(RE[0], RE[11]).ln();
     let xs: Vec<f64> = RE.iter().map(|v| v.ln()).collect();
     let ys: Vec<f64> = CD.iter().map(|v| v.ln()).collect();
     crate::life::interpolate(&xs, &ys, x).exp()
