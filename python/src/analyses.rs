@@ -121,9 +121,7 @@ fn quasistatic(
 ) -> PyResult<String> {
     let v = py
         .detach(|| {
-            scene
-                .load()
-                .and_then(|l| quasistatic_of(&l, bearing.as_deref(), speed.as_deref(), traction))
+            scene.load().and_then(|l| quasistatic_of(&l, bearing.as_deref(), speed.as_deref(), traction))
         })
         .map_err(|e| to_py(py, e))?;
     Ok(pretty(&v))

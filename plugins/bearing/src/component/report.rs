@@ -7,9 +7,10 @@
 //! "load_inner_n", "load_outer_n", "contact_angle_inner_deg", "contact_angle_outer_deg",
 //! "orbital_speed_rad_s", "spin_speed_rad_s", "film_central_inner_m", "outer_control" (this
 //! ball's controlling race is the outer), "peak_pressure_inner_pa", "peak_pressure_outer_pa",
-//! "semi_axes_inner_m", "semi_axes_outer_m" ([a, b] of the Hertz ellipse)}]}.
-//! `film_central_inner_m` is the Hamrock–Dowson central film (notes §4.1) at the inner contact,
-//! null for an unloaded ball.
+//! "semi_axes_inner_m", "semi_axes_outer_m" ([a, b] of the Hertz ellipse)}], "life": {...},
+//! "friction": {...}, "life_friction_note"} (life and friction: [`QuasiStaticOutputs`],
+//! docs/life-friction.md; null when not rated, the note says why). `film_central_inner_m` is
+//! the Hamrock–Dowson central film (notes §4.1) at the inner contact, null for an unloaded ball.
 //!
 //! With `--traction`, a dynamic bearing under a pure axial load is solved instead without a
 //! raceway-control hypothesis, its friction from the scene's traction law
@@ -20,6 +21,7 @@
 //! (axial, radial, tangential components on the ball). β and M_g have Jones–Harris' signs; the
 //! pitch and the share are null at rest.
 
+use super::QuasiStaticOutputs;
 use crate::QuasiStaticSolution;
 use crate::quasistatic::RacewayControl;
 use crate::traction_equilibrium::{TractionContact, TractionEquilibrium};
@@ -34,9 +36,17 @@ macro_rules! put {
     }};
 }
 
-pub(super) fn bearing_json(name: &str, s: &QuasiStaticSolution, control: RacewayControl) -> Value {
+pub(super) fn bearing_json(
+    name: &str,
+    s: &QuasiStaticSolution,
+    control: RacewayControl,
+    extra: &QuasiStaticOutputs,
+) -> Value {
     let q = s.ring_displacement;
     json!({
+        "life": extra.life,
+        "friction": extra.friction,
+        "life_friction_note": extra.note,
         "name": name,
         "control": control,
         "ring_displacement": {
@@ -62,7 +72,7 @@ pub(super) fn bearing_json(name: &str, s: &QuasiStaticSolution, control: Raceway
     })
 }
 
-pub(super) fn table_text(name: &str, s: &QuasiStaticSolution) -> String {
+pub(super) fn table_text(name: &str, s: &QuasiStaticSolution, extra: &QuasiStaticOutputs) -> String {
     let mut out = String::new();
     let q = s.ring_displacement;
     put!(
@@ -113,7 +123,63 @@ pub(super) fn table_text(name: &str, s: &QuasiStaticSolution) -> String {
     for r in &s.stiffness {
         put!(out, "    {}", r.iter().map(|v| format!("{v:>12.4e}")).collect::<Vec<_>>().join(" "));
     }
+    life_friction_text(&mut out, extra);
     out
+}
+
+/// The life and friction lines of the table (docs/life-friction.md).
+fn life_friction_text(out: &mut String, extra: &QuasiStaticOutputs) {
+    if let Some(l) = &extra.life {
+        put!(
+            out,
+            "  life: C {:.0} N, C0 {:.0} N, P {:.1} N (F_r {:.1}, F_a {:.1}); L10 {:.4e} Mrev = {:.4e} h; κ {:.3}, e_C {:.2}, a_ISO {:.3}, L_nm {:.4e} Mrev; reference (ISO/TS 16281) {:.4e} Mrev = {:.4e} h",
+            l.dynamic_load_rating_n,
+            l.static_load_rating_n,
+            l.equivalent_load_n,
+            l.radial_load_n,
+            l.axial_load_n,
+            l.basic_rating_life_mrev,
+            l.basic_rating_life_h,
+            l.viscosity_ratio,
+            l.modified.contamination_factor,
+            l.a_iso,
+            l.modified_rating_life_mrev,
+            l.reference_rating_life_mrev,
+            l.reference_rating_life_h
+        );
+    }
+    if let Some(f) = &extra.friction {
+        let p = &f.parts;
+        put!(
+            out,
+            "  friction: {:.4} N m, {:.2} W = spin/sliding {:.2} + rolling resistance {:.2} + drag {:.2} + cage land {:.2} + pocket {:.2} W; heat: inner ring {:.2}, outer ring {:.2}, balls {:.2}, oil {:.2} W",
+            f.torque_n_m,
+            f.power_w,
+            p.spin_sliding_w,
+            p.rolling_resistance_w,
+            p.drag_w,
+            p.cage_land_w,
+            p.ball_pocket_w,
+            f.heat.inner_ring_w,
+            f.heat.outer_ring_w,
+            f.heat.elements_w,
+            f.heat.oil_w
+        );
+        let skf =
+            f.skf.map_or("no SKF estimate (give friction.bore and friction.outside_diameter)".into(), |k| {
+                format!("SKF model {:.4} N m", k.torque_n_m)
+            });
+        put!(
+            out,
+            "  friction estimates (independent): Palmgren {:.4} N m (M0 {:.4}, M1 {:.4}); {skf}",
+            f.palmgren.torque_n_m,
+            f.palmgren.m0_n_m,
+            f.palmgren.m1_n_m
+        );
+    }
+    if let Some(n) = &extra.note {
+        put!(out, "  {n}");
+    }
 }
 
 fn contact_json(c: &TractionContact) -> Value {
