@@ -2,8 +2,9 @@
 
     python python/bench.py [--bin target/debug/raceway]
 
-1. `scene.modal()` against `raceway modal --json` (the CLI process, whose time includes its start
-   and the scene load: the in-process time of the CLI's work is at most that), best of N each;
+1. `scene.modal()` against the CLI's in-process time: `raceway modal --json` (best of N) less the
+   start of a CLI process (`raceway --version`, best of N), so what is left is the CLI's own work
+   (scene load, analysis, JSON), the work the Python call repeats before it makes numpy arrays;
 2. a 1 s run's channels reaching numpy: `open_run(dir)` and every channel read as an array.
 """
 
@@ -35,7 +36,12 @@ path = raceway.example_scene("rotor-table2-ball-bearings")
 scene = raceway.load(path)
 py = best(lambda: scene.modal(speed="5400 rpm"), a.repeat)
 cli = best(lambda: subprocess.run([a.bin, "modal", str(path), "--speed", "5400 rpm", "--json"], check=True, capture_output=True), a.repeat)
-print(f"modal ({path.name}, 5400 rpm): Python {py * 1e3:.1f} ms, CLI process {cli * 1e3:.1f} ms, ratio {py / cli:.3f}")
+start = best(lambda: subprocess.run([a.bin, "--version"], check=True, capture_output=True), a.repeat)
+inproc = cli - start
+print(
+    f"modal ({path.name}, 5400 rpm): Python {py * 1e3:.1f} ms, CLI process {cli * 1e3:.1f} ms "
+    f"(start {start * 1e3:.1f} ms, in-process {inproc * 1e3:.1f} ms); Python / CLI in-process {py / inproc:.3f}"
+)
 
 with tempfile.TemporaryDirectory() as d:
     r = raceway.load(raceway.example_scene("quickstart-jeffcott")).run(duration="1 s", out=d, progress=False)
