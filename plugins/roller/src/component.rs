@@ -25,9 +25,9 @@ use crate::model::RollerModel;
 use crate::solve::{RollerSolution, SolveError};
 use crate::spring_element::{RollerBearingSpring, RollerSpringOptions};
 use raceway_bearing::ThrustDirection;
-use raceway_bearing::component::{RingDisplacement, RingLoad, pass_frequencies};
+use raceway_bearing::component::{RingDisplacement, RingLoad, pass_frequencies, ring_operating};
 use raceway_bearing::geometry::GeometryError;
-use raceway_bearing::quasistatic::{Operating, RingDof};
+use raceway_bearing::quasistatic::Operating;
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::model::{BuildError, Component, ModelBuilder, OperatingReport, OperatingRequest};
 use raceway_core::units::AngularVelocity;
@@ -134,31 +134,7 @@ impl RollerBearingComponent {
     /// The operating point at inner-ring speed `speed` (rad/s); a DOF given both a load and a
     /// displacement is an error naming the load's key.
     pub fn operating(&self, speed: f64) -> Result<Operating, GeometryError> {
-        let (l, d) = (&self.quasistatic.load, &self.quasistatic.displacement);
-        let given = [
-            ("axial", l.axial.map(|v| v.value()), d.axial.map(|v| v.value())),
-            ("radial_y", l.radial_y.map(|v| v.value()), d.radial_y.map(|v| v.value())),
-            ("radial_z", l.radial_z.map(|v| v.value()), d.radial_z.map(|v| v.value())),
-            ("moment_y", l.moment_y.map(|v| v.value()), d.tilt_y.map(|v| v.value())),
-            ("moment_z", l.moment_z.map(|v| v.value()), d.tilt_z.map(|v| v.value())),
-        ];
-        let mut dofs = [RingDof::Force(0.0); 5];
-        for (dof, (key, load, disp)) in dofs.iter_mut().zip(given) {
-            *dof = match (load, disp) {
-                (Some(_), Some(_)) => {
-                    return Err(GeometryError {
-                        key: format!("quasistatic.load.{key}"),
-                        message: "this DOF has both a load and a prescribed displacement: give one".into(),
-                    });
-                }
-                (_, Some(x)) => RingDof::Displacement(x),
-                (f, None) => RingDof::Force(f.unwrap_or(0.0)),
-            };
-        }
-        if !speed.is_finite() {
-            return Err(GeometryError { key: "quasistatic.speed".into(), message: "must be finite".into() });
-        }
-        Ok(Operating { speed, dofs })
+        ring_operating(&self.quasistatic.load, &self.quasistatic.displacement, speed)
     }
 
     /// The quasi-static solution at inner-ring speed `speed` (rad/s).

@@ -9,6 +9,7 @@
 use crate::component::RollerBearingComponent;
 use crate::geometry::RollerGeometry;
 use crate::solve::RollerSolution;
+use raceway_bearing::component::ring_displacement_line;
 use serde_json::{Value, json};
 use std::fmt::Write;
 
@@ -55,15 +56,7 @@ impl RollerBearingComponent {
             s.cage_speed / (2.0 * pi),
             s.centrifugal_force
         );
-        let _ = writeln!(
-            t,
-            "  ring displacement: axial {:.4} µm, radial y {:.4} µm, z {:.4} µm, tilt y {:.4e} rad, z {:.4e} rad",
-            q[0] * 1e6,
-            q[1] * 1e6,
-            q[2] * 1e6,
-            q[3],
-            q[4]
-        );
+        t.push_str(&ring_displacement_line(&q));
         let _ = writeln!(
             t,
             "  {:>8} {:>10} {:>10} {:>12} {:>10} {:>12} {:>10}",

@@ -29,9 +29,9 @@ mod set;
 
 pub use crate::spring_element::{BallBearingSpring, SpringOptions};
 pub use crate::thrust::ThrustDirection;
-pub use operating::{QuasiStaticSpec, RingDisplacement, RingLoad};
+pub use operating::{QuasiStaticSpec, RingDisplacement, RingLoad, ring_operating};
 pub use outputs::QuasiStaticOutputs;
-pub use report::pass_frequencies;
+pub use report::{pass_frequencies, ring_displacement_line};
 pub use scene::{SceneBearing, bearings_in};
 pub use set::{Arrangement, BearingSetComponent};
 
@@ -268,40 +268,7 @@ impl BallBearingComponent {
     /// The operating point at inner-ring speed `speed` (rad/s); errors name the key of a DOF
     /// given both a load and a displacement.
     pub fn operating(&self, speed: f64) -> Result<Operating, GeometryError> {
-        let (l, d) = (&self.quasistatic.load, &self.quasistatic.displacement);
-        let loads = [
-            l.axial.map(|v| v.value()),
-            l.radial_y.map(|v| v.value()),
-            l.radial_z.map(|v| v.value()),
-            l.moment_y.map(|v| v.value()),
-            l.moment_z.map(|v| v.value()),
-        ];
-        let disps = [
-            d.axial.map(|v| v.value()),
-            d.radial_y.map(|v| v.value()),
-            d.radial_z.map(|v| v.value()),
-            d.tilt_y.map(|v| v.value()),
-            d.tilt_z.map(|v| v.value()),
-        ];
-        let names = ["axial", "radial_y", "radial_z", "moment_y", "moment_z"];
-        let mut dofs = [RingDof::Force(0.0); 5];
-        for i in 0..5 {
-            dofs[i] = match (loads[i], disps[i]) {
-                (Some(_), Some(_)) => {
-                    return Err(GeometryError {
-                        key: format!("quasistatic.load.{}", names[i]),
-                        message: "this DOF has both a load and a prescribed displacement: give one".into(),
-                    });
-                }
-                (Some(f), None) => RingDof::Force(f),
-                (None, Some(x)) => RingDof::Displacement(x),
-                (None, None) => RingDof::Force(0.0),
-            };
-        }
-        if !speed.is_finite() {
-            return Err(GeometryError { key: "quasistatic.speed".into(), message: "must be finite".into() });
-        }
-        Ok(Operating { speed, dofs })
+        ring_operating(&self.quasistatic.load, &self.quasistatic.displacement, speed)
     }
 }
 

@@ -1,7 +1,8 @@
 //! The `quasistatic` table of a bearing component: the Jones–Harris operating point (loads on
 //! the inner ring and/or prescribed ring displacements, speed, raceway control, inertia terms).
 
-use crate::quasistatic::RacewayControl;
+use crate::geometry::GeometryError;
+use crate::quasistatic::{Operating, RacewayControl, RingDof};
 use raceway_core::units::{Angle, AngularVelocity, Force, Length, Torque};
 use serde::{Deserialize, Serialize};
 
@@ -86,4 +87,40 @@ impl Default for QuasiStaticSpec {
             gyroscopic: true,
         }
     }
+}
+
+/// The operating point of a ring under `load` and `displacement` at inner-ring speed `speed`
+/// (rad/s): each DOF held at its displacement, else loaded by its force (0 when neither is
+/// given). A DOF given both is an error naming the load's key; a speed that is not finite is an
+/// error at `quasistatic.speed`. Shared by every rolling-element bearing's `quasistatic` table.
+pub fn ring_operating(
+    load: &RingLoad,
+    displacement: &RingDisplacement,
+    speed: f64,
+) -> Result<Operating, GeometryError> {
+    let (l, d) = (load, displacement);
+    let given = [
+        ("axial", l.axial.map(|v| v.value()), d.axial.map(|v| v.value())),
+        ("radial_y", l.radial_y.map(|v| v.value()), d.radial_y.map(|v| v.value())),
+        ("radial_z", l.radial_z.map(|v| v.value()), d.radial_z.map(|v| v.value())),
+        ("moment_y", l.moment_y.map(|v| v.value()), d.tilt_y.map(|v| v.value())),
+        ("moment_z", l.moment_z.map(|v| v.value()), d.tilt_z.map(|v| v.value())),
+    ];
+    let mut dofs = [RingDof::Force(0.0); 5];
+    for (dof, (key, force, held)) in dofs.iter_mut().zip(given) {
+        *dof = match (force, held) {
+            (Some(_), Some(_)) => {
+                return Err(GeometryError {
+                    key: format!("quasistatic.load.{key}"),
+                    message: "this DOF has both a load and a prescribed displacement: give one".into(),
+                });
+            }
+            (_, Some(x)) => RingDof::Displacement(x),
+            (f, None) => RingDof::Force(f.unwrap_or(0.0)),
+        };
+    }
+    if !speed.is_finite() {
+        return Err(GeometryError { key: "quasistatic.speed".into(), message: "must be finite".into() });
+    }
+    Ok(Operating { speed, dofs })
 }

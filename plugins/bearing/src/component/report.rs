@@ -82,15 +82,7 @@ pub(super) fn table_text(name: &str, s: &QuasiStaticSolution, extra: &QuasiStati
         s.cage_speed,
         s.cage_speed / (2.0 * std::f64::consts::PI)
     );
-    put!(
-        out,
-        "  ring displacement: axial {:.4} µm, radial y {:.4} µm, z {:.4} µm, tilt y {:.4e} rad, z {:.4e} rad",
-        q[0] * 1e6,
-        q[1] * 1e6,
-        q[2] * 1e6,
-        q[3],
-        q[4]
-    );
+    out.push_str(&ring_displacement_line(&q));
     put!(
         out,
         "  {:>8} {:>10} {:>10} {:>9} {:>9} {:>12} {:>12} {:>9} {:>9}",
@@ -248,6 +240,19 @@ pub(super) fn traction_text(name: &str, t: &TractionEquilibrium) -> String {
         );
     }
     out
+}
+
+/// The table line of an inner-ring displacement (u_x, u_y, u_z in µm; θ_y, θ_z in rad), ending
+/// in `\n`. Shared by the rolling-element plugins' tables.
+pub fn ring_displacement_line(q: &[f64; 5]) -> String {
+    format!(
+        "  ring displacement: axial {:.4} µm, radial y {:.4} µm, z {:.4} µm, tilt y {:.4e} rad, z {:.4e} rad\n",
+        q[0] * 1e6,
+        q[1] * 1e6,
+        q[2] * 1e6,
+        q[3],
+        q[4]
+    )
 }
 
 /// The characteristic frequencies at an operating point of a bearing of `z` rolling elements
