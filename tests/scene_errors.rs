@@ -4,6 +4,9 @@
 //! Every test starts from a valid minimal scene (`BASE`) and breaks one thing. Errors may come
 //! from loading (`LoadedScene::from_str`) or from building (`LoadedScene::build`): a user sees
 //! both the same way, so the tests do not care which stage reports them.
+//!
+//! Why this file is over 600 lines: it is one catalogue (one broken scene, one expected message
+//! per test, all from the same `BASE`); split by topic it would repeat the base and its helpers.
 
 use raceway_core::scene::{LoadedScene, Override, SceneError};
 use raceway_core::sim::{RunError, RunOptions, run};

@@ -30,6 +30,11 @@
 //! println!("{}", summary.html.display());
 //! # Ok::<(), anyhow::Error>(())
 //! ```
+//!
+//! Why this file is over 600 lines: it still holds every section of the run report (facts,
+//! lines, rotor, spectra, balls, cage). Splitting them into section files that return data,
+//! drawn from the plugins' declarations, is issue 13's remaining work; until then one file
+//! keeps the sections beside the `Report` state they share.
 
 mod html;
 pub mod metrics;
