@@ -1,6 +1,6 @@
 //! `raceway::report::write_report` on run directories made by the binary: a dynamic bearing on a
-//! rigid shaft (every section drawn) and a rotor on spring bearings (no ball or cage channels,
-//! so those sections are reported absent; the modal analysis gives the bending line).
+//! rigid shaft (every section drawn) and a rotor on spring bearings (they declare no ball or cage
+//! sections, so the page has none; the modal analysis gives the bending line).
 
 use std::path::Path;
 use std::process::Command;
@@ -120,7 +120,7 @@ fn dynamic_bearing_run_gets_every_section() {
         "rotor_orbit.png",
         "rotor_traces.png",
         "spectrum_lateral.png",
-        "spectrum_force_left.png",
+        "spectrum_left_outer_race_force_y.png",
         "spectrum_axial.png",
         "balls_left.png",
         "cage_left.png",
@@ -145,13 +145,10 @@ fn rotor_on_spring_bearings_reports_absent_bearing_sections() {
     for id in ["rotor", "lateral-spectrum", "bearing-force-spectrum", "axial-spectrum"] {
         assert!(s.section(id).unwrap().drawn, "{id}: {:?}", s.section(id));
     }
+    // spring bearings declare no balls or cage: those sections are not in the page
     for id in ["balls", "cage"] {
-        let sec = s.section(id).unwrap();
-        assert!(!sec.drawn, "{id} drawn without its channels");
-        let note = sec.note.as_deref().unwrap();
-        assert!(note.contains("no dynamic bearing") && note.contains("`left`"), "{note}");
-        let at = html.find(&format!("<h2 id=\"{id}\">")).unwrap();
-        assert!(html[at..].trim_start().contains("<strong>Absent</strong>"), "the page says {id} is absent");
+        assert!(s.section(id).is_none(), "{id}: {:?}", s.section(id));
+        assert!(!html.contains(&format!("<h2 id=\"{id}\">")), "the page has a {id} section");
     }
     assert!(html.contains("Orbit of <code>rotor.n5</code>") && html.contains("disk 0"));
     // 5400 rpm, both bearings' f_VC and the first bending mode of the modal analysis
@@ -186,7 +183,7 @@ fn rotor_on_spring_bearings_reports_absent_bearing_sections() {
         assert!(sec.note.is_some(), "{} gives no reason", sec.id);
     }
     assert!(html.contains("rotor.n5.u_y") && html.contains("did not record"), "{html}");
-    assert_eq!(html.matches("<strong>Absent</strong>").count(), 7);
+    assert_eq!(html.matches("<strong>Absent</strong>").count(), 5);
     assert!(s.images.is_empty());
 }
 

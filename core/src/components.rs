@@ -132,6 +132,10 @@ fn matrix(key: &str, rows: &[Vec<f64>], n: usize) -> Result<DMatrix<f64>, BuildE
 
 #[typetag::serde(name = "linear_flexible_body")]
 impl Component for FlexibleBodyComponent {
+    fn speed_keys(&self) -> Vec<String> {
+        self.speed.iter().map(|_| "speed".to_string()).collect()
+    }
+
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         if self.matrices_in != "SI" {
             return Err(BuildError::at(
@@ -182,6 +186,10 @@ pub struct AttachedBodyComponent {
 
 #[typetag::serde(name = "attached_body")]
 impl Component for AttachedBodyComponent {
+    fn speed_keys(&self) -> Vec<String> {
+        self.speed.iter().map(|_| "speed".to_string()).collect()
+    }
+
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         let host = b.structure().find(&self.host).ok_or_else(|| {
             let hint = match b.structure().node_names_hint(12) {
@@ -244,6 +252,10 @@ pub struct RigidShaftComponent {
 
 #[typetag::serde(name = "rigid_shaft")]
 impl Component for RigidShaftComponent {
+    fn speed_keys(&self) -> Vec<String> {
+        vec!["speed".to_string()]
+    }
+
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         let (m, ip, id) = (self.mass.value(), self.polar_inertia.value(), self.diametral_inertia.value());
         if !(m > 0.0 && m.is_finite()) {

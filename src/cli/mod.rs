@@ -181,11 +181,11 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
-    /// Jones–Harris quasi-static equilibrium of the scene's ball bearings at speed.
+    /// Quasi-static operating point of the scene's bearings at speed.
     ///
-    /// Solves each `angular_contact_ball_bearing` at its `quasistatic` loads/displacements. With
-    /// --json prints {"bearings": [{"name", "ring_displacement": {...}, "stiffness": 5×5,
-    /// "cage_speed_rad_s", "balls": [...]}]}.
+    /// Solves each component that has one (a bearing: Jones–Harris for the ball bearing) at its
+    /// `quasistatic` loads/displacements. With --json prints {"bearings": [...]}, one object per
+    /// bearing with its plugin's keys (docs/scenes.md, docs/roller.md).
     Quasistatic {
         /// Scene file (TOML).
         scene: PathBuf,
@@ -214,7 +214,7 @@ enum Command {
     ///
     ///   raceway plot out/quickstart --y disk.position.y --y disk.position.z --from 0.5
     ///
-    ///   raceway plot out/run --orbit left.land.cage_centre.y,left.land.cage_centre.z -o cage.png
+    ///   raceway plot out/run --orbit rotor.n5.u_y,rotor.n5.u_z -o orbit.png
     #[command(group(clap::ArgGroup::new("what").required(true).args(["y", "orbit"])))]
     Plot {
         /// Run directory (written by `raceway run SCENE --out DIR`).

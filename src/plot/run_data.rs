@@ -153,7 +153,7 @@ impl RunData {
             .filter(|&i| self.columns[i].name.to_lowercase().contains(&lower))
             .collect();
         if close.is_empty() {
-            // Try the last part alone: `cage.y` finds `left.land.cage_centre.y`'s neighbours.
+            // Try the last part alone: `guide.y` finds `left.guide_centre.y`'s neighbours.
             let last = lower.rsplit('.').next().unwrap_or(&lower);
             let first = lower.split('.').next().unwrap_or(&lower);
             close = (0..self.columns.len())
@@ -283,7 +283,7 @@ mod tests {
             ("disk.position.x", "m"),
             ("disk.position.y", "m"),
             ("disk.position.y_dot", "m/s"),
-            ("left.land.cage_centre.y", "m"),
+            ("left.guide_centre.y", "m"),
         ];
         let rows: Vec<Vec<f64>> = (0..11)
             .map(|k| (0..5).map(|c| if c == 0 { k as f64 * 0.1 } else { (k * 10 + c) as f64 }).collect())
@@ -307,8 +307,8 @@ mod tests {
         assert_eq!(run.find("disk.position.y_").unwrap(), 3);
         let e = format!("{:#}", run.find("disk.position").unwrap_err());
         assert!(e.contains("ambiguous") && e.contains("disk.position.x") && e.contains("y_dot"), "{e}");
-        let e = format!("{:#}", run.find("cage_centre.z").unwrap_err());
-        assert!(e.contains("\"cage_centre.z\"") && e.contains("left.land.cage_centre.y"), "{e}");
+        let e = format!("{:#}", run.find("guide_centre.z").unwrap_err());
+        assert!(e.contains("\"guide_centre.z\"") && e.contains("left.guide_centre.y"), "{e}");
         let e = format!("{:#}", run.find("nothing_like_it").unwrap_err());
         assert!(e.contains("its 4 channels are") && e.contains("disk.position.x"), "{e}");
     }

@@ -10,13 +10,15 @@
 //!
 //! Per channel the statistics a sweep measures ([`crate::sweep::metrics::analyse`]: mean, half
 //! peak-to-peak amplitude, RMS about the mean, the dominant lines of the Hann spectrum); per
-//! cage (a `<bearing>.land.cage_speed` channel) its mean speed and RMS fluctuation as the
-//! report's cage section states them ([`cage_speed_stats`]). A channel with a non-finite sample,
+//! cage (a group a component declares in `model.json` as its cage's speed: one channel, per
+//! cage, in rad/s) its mean speed and RMS fluctuation as the report's cage section states them
+//! ([`mean_and_fluctuation`]). A channel with a non-finite sample,
 //! or a record of fewer than 8 samples, is listed under `skipped` instead.
 
 use crate::plot::run_data::RunData;
 use crate::sweep::metrics::analyse;
 use anyhow::{Context as _, Result};
+use raceway_core::model::Per;
 use serde_json::{Map, Value, json};
 use std::path::Path;
 
@@ -24,7 +26,7 @@ use std::path::Path;
 const MIN_SAMPLES: usize = 8;
 
 /// Mean of a cage's speed (finite samples) and the RMS of its deviation from that mean.
-pub fn cage_speed_stats(values: &[f64]) -> (f64, f64) {
+pub fn mean_and_fluctuation(values: &[f64]) -> (f64, f64) {
     let finite: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
     let m = finite.iter().sum::<f64>() / finite.len() as f64;
     let dev: Vec<f64> = values.iter().map(|v| v - m).collect();
@@ -41,10 +43,16 @@ pub fn run_metrics(dir: &Path) -> Result<Value> {
     let mut skipped = Vec::new();
     let mut names = Vec::new();
     let mut cages = Vec::new();
+    let declared = super::scene::declared(dir).and_then(Result::ok).unwrap_or_default();
+    let declared_cages: Vec<(&str, &str)> = (declared.components.iter())
+        .flat_map(|d| d.groups.iter().map(move |g| (d, g)))
+        .filter(|(_, g)| g.per == Per::Cage && g.unit == "rad/s" && g.channels.len() == 1)
+        .map(|(d, g)| (d.name.as_str(), g.channels[0].as_str()))
+        .collect();
     for (i, c) in run.columns().iter().enumerate().skip(1) {
         let x = run.column(i);
-        if let Some(bearing) = c.name.strip_suffix(".land.cage_speed") {
-            let (mean, rms) = cage_speed_stats(&x);
+        if let Some((bearing, _)) = declared_cages.iter().find(|(_, ch)| *ch == c.name) {
+            let (mean, rms) = mean_and_fluctuation(&x);
             cages.push(json!({"bearing": bearing, "mean_speed_rad_s": mean, "rms_fluctuation_rad_s": rms}));
         }
         if x.len() < MIN_SAMPLES {

@@ -1,13 +1,13 @@
 //! What a report needs to know of the scene a run was made from: the scene as it ran (the run
 //! folder's `scene.toml`, after every override), the rotor node to show, the spin-speed
-//! profiles, the ball bearings with their geometry, and the rotor's lateral and bending modes
-//! from a modal analysis.
+//! profiles, what the components declared (the run folder's `model.json`, else the declarations
+//! of the scene's model built again), and the rotor's lateral and bending modes from a modal
+//! analysis.
 
 use anyhow::{Context as _, Result, anyhow};
-use raceway_bearing::BearingGeometry;
-use raceway_bearing::component::bearings_in;
 use raceway_core::analysis::{self, Whirl};
 use raceway_core::joint::SpeedProfile;
+use raceway_core::model::{Declarations, ModelDeclarations};
 use raceway_core::scene::LoadedScene;
 use std::path::Path;
 
@@ -22,19 +22,6 @@ pub struct RotorNode {
     pub what: String,
 }
 
-/// A ball bearing of the scene.
-#[derive(Clone, Debug)]
-pub struct Bearing {
-    /// Component name (the prefix of its channels).
-    pub name: String,
-    /// Body of the node carrying the inner ring (`rotor` for `rotor.n1`).
-    pub body: Option<String>,
-    /// Dynamic (balls and cage as bodies) rather than the 5-DOF spring.
-    pub dynamic: bool,
-    /// Checked geometry.
-    pub geometry: BearingGeometry,
-}
-
 /// The scene of a run, as far as it could be rebuilt.
 #[derive(Debug, Default)]
 pub struct SceneInfo {
@@ -46,8 +33,8 @@ pub struct SceneInfo {
     pub rotor_candidates: Vec<RotorNode>,
     /// Spin-speed profile of each body that has one (`shaft`, `rigid_shaft`, ...).
     pub speeds: Vec<(String, SpeedProfile)>,
-    /// The `angular_contact_ball_bearing` components.
-    pub bearings: Vec<Bearing>,
+    /// What the components declared, in scene order.
+    pub declarations: Vec<Declarations>,
 }
 
 impl SceneInfo {
@@ -67,7 +54,28 @@ impl SceneInfo {
             }
             Err(e) => info.problems.push(format!("the scene cannot be rebuilt: {e:#}")),
         }
+        info.declarations = match declared(dir) {
+            Some(Ok(d)) => d.components,
+            Some(Err(e)) => {
+                info.problems.push(format!("{}: {e}", dir.join("model.json").display()));
+                Vec::new()
+            }
+            // a run folder written before runs kept their declarations: the scene's own
+            None => match info.loaded.as_ref().map(LoadedScene::build) {
+                Some(Ok(m)) => m.declarations,
+                Some(Err(e)) => {
+                    info.problems.push(format!("the scene does not build: {e}"));
+                    Vec::new()
+                }
+                None => Vec::new(),
+            },
+        };
         info
+    }
+
+    /// The declarations of the component named `name`.
+    pub fn declared(&self, name: &str) -> Option<&Declarations> {
+        self.declarations.iter().find(|d| d.name == name)
     }
 
     fn read(&mut self, loaded: &LoadedScene) {
@@ -133,29 +141,6 @@ impl SceneInfo {
             }
         }
         self.rotor_candidates = with_disks.into_iter().chain(rigid).chain(bare).collect();
-        match bearings_in(loaded) {
-            Ok(list) => {
-                for b in list {
-                    match b.component.geometry() {
-                        Ok(geometry) => self.bearings.push(Bearing {
-                            name: b.component.name.clone(),
-                            body: b
-                                .component
-                                .node
-                                .as_deref()
-                                .and_then(|n| n.rsplit_once('.'))
-                                .map(|(b, _)| b.to_string()),
-                            dynamic: b.component.dynamics.is_some(),
-                            geometry,
-                        }),
-                        Err(e) => {
-                            self.problems.push(format!("bearing `{}`: {}", b.component.name, e.message))
-                        }
-                    }
-                }
-            }
-            Err(e) => self.problems.push(format!("the bearings cannot be read: {e}")),
-        }
     }
 
     /// The speed profile of body `name`, if it has one.
@@ -171,6 +156,12 @@ fn node_at(loaded: &LoadedScene, shaft: &str, at: &str) -> Option<usize> {
     let model = loaded.build().ok()?;
     let body = model.structure.flex.iter().find(|f| f.name == shaft)?;
     body.nodes.iter().position(|n| (n.position.x - x).abs() <= 1e-6)
+}
+
+/// The run folder's `model.json`, if it has one.
+pub(crate) fn declared(dir: &Path) -> Option<Result<ModelDeclarations, String>> {
+    let text = std::fs::read_to_string(dir.join("model.json")).ok()?;
+    Some(serde_json::from_str(&text).map_err(|e| format!("not a model declaration: {e}")))
 }
 
 /// The scene of run folder `dir` as it ran: `DIR/scene.toml`.
@@ -322,9 +313,11 @@ mod tests {
             info.speed_of("rotor"),
             Some(SpeedProfile::constant(5400.0 * std::f64::consts::PI / 30.0))
         );
-        let names: Vec<_> =
-            info.bearings.iter().map(|b| (b.name.as_str(), b.body.as_deref(), b.dynamic)).collect();
-        assert_eq!(names, [("left", Some("rotor"), false), ("right", Some("rotor"), false)]);
+        // no model.json: the declarations of the scene's model
+        let names: Vec<_> = info.declarations.iter().map(|d| (d.name.as_str(), d.body.as_deref())).collect();
+        assert_eq!(names, [("left", Some("rotor")), ("right", Some("rotor"))]);
+        let sections: Vec<_> = info.declarations[0].sections.iter().map(|s| s.id.as_str()).collect();
+        assert_eq!(sections, ["bearing-force-spectrum"], "a spring bearing has no balls or cage");
         let modes =
             rotor_modes(info.loaded.as_ref().unwrap(), 5400.0 * std::f64::consts::PI / 30.0, Some("rotor"))
                 .unwrap();
@@ -338,8 +331,9 @@ mod tests {
         let info = SceneInfo::from_run(d.path(), Some(&s));
         assert!(info.problems.is_empty(), "{:?}", info.problems);
         assert_eq!(info.rotor_candidates[0].node, "shaft.n0");
-        assert!(info.bearings[0].dynamic);
-        assert_eq!(info.bearings[0].geometry.ball_count, 12);
+        let left = info.declared("left").unwrap();
+        // a dynamic bearing of 12 balls declares per-ball groups
+        assert!(left.groups.iter().any(|g| g.channels.len() == 12), "{left:?}");
         // built for analysis the bearing is its Jones–Harris equivalent, and the shaft one node
         let e =
             rotor_modes(info.loaded.as_ref().unwrap(), 1000.0, Some("shaft")).unwrap().bending.unwrap_err();

@@ -65,23 +65,33 @@ const MAX_CHARTS: usize = 12;
 /// Half-width of the band searched around a line: 2 % of its frequency, at least 1.5 bins.
 const ORDER_BAND: f64 = 0.02;
 
-/// The expected lines as orders of the shaft speed: 1×, 2× and each ball bearing's
-/// varying-compliance order Z (1 − D cos α0/d_m)/2 (free contact angle, as the run report), from
-/// the scene of the sweep's first completed case.
+/// The expected lines as orders of the shaft speed: 1×, 2× and the lines each component marks
+/// at its operating point (`Component::operating_point`; for a ball bearing the
+/// varying-compliance frequency at its operating contact angles), divided by the shaft speed,
+/// from the scene of the sweep's first completed case at that case's speed.
 fn expected_orders(dir: &Path, json: &serde_json::Value) -> Vec<(String, f64)> {
     let mut out = vec![("1×".to_string(), 1.0), ("2×".to_string(), 2.0)];
     let first = json.get("cases").and_then(|c| c.as_array()).and_then(|cases| {
-        cases.iter().find(|c| str_of(c, "status") == Some("completed")).and_then(|c| str_of(c, "dir"))
+        cases.iter().find(|c| str_of(c, "status") == Some("completed"))
     });
-    let case = first.map(|d| dir.join("cases").join(d)).unwrap_or_default();
+    let Some(first) = first else { return out };
+    let rpm = first.get("speed_rpm").and_then(serde_json::Value::as_f64).unwrap_or(0.0);
+    let case = str_of(first, "dir").map(|d| dir.join("cases").join(d)).unwrap_or_default();
     let summary: Option<serde_json::Value> =
         std::fs::read_to_string(case.join("summary.json")).ok().and_then(|t| serde_json::from_str(&t).ok());
     let info = super::scene::SceneInfo::from_run(&case, summary.as_ref());
-    let several = info.bearings.len() > 1;
-    for b in &info.bearings {
-        let g = &b.geometry;
-        let order = g.frequencies(1.0, g.free_contact_angle).varying_compliance;
-        add_line(&mut out, if several { format!("f_VC {}", b.name) } else { "f_VC".to_string() }, order);
+    let (Some(loaded), true) = (&info.loaded, rpm != 0.0) else { return out };
+    let shaft_hz = rpm / 60.0;
+    let mut marked = Vec::new();
+    for d in &info.declarations {
+        if let Ok(Some(r)) = loaded.operating_point_of(&d.name, Some(2.0 * std::f64::consts::PI * shaft_hz)) {
+            marked.extend(r.frequencies.into_iter().filter(|f| f.mark).map(|f| (d.name.clone(), f)));
+        }
+    }
+    let several = marked.len() > 1;
+    for (name, f) in marked {
+        let label = if several { format!("{} {name}", f.label) } else { f.label.clone() };
+        add_line(&mut out, label, f.hz / shaft_hz);
     }
     out
 }

@@ -11,7 +11,7 @@
 //! same bytes as a sweep run at once, and neither depends on the number of threads or on the
 //! order in which cases finish.
 //!
-//! Setting the speed of a case: every speed of the scene ([`speeds::set_speeds`]) is set to the
+//! Setting the speed of a case: every speed the scene declares ([`speeds::speed_keys`]) is set to the
 //! case's speed as a constant (ramps become constants) before the scene is read, then `--set`,
 //! `--duration` (`simulation.duration`), `--settle` (`output.start`) and the case's `--vary`
 //! values apply, in that order (so `--set` can hold one speed fixed).
@@ -237,8 +237,8 @@ fn check_time(option: &str, s: &str, zero_ok: bool) -> Result<()> {
 
 /// The overrides of one case, in the order they apply: speeds, `--set`, `--duration`,
 /// `--settle`, the `--vary` values.
-fn case_overrides(plan: &Plan, table: &toml::Table, case: &Case) -> Result<Vec<Override>> {
-    let mut o = speeds::speed_overrides(table, case.speed_rpm)?;
+fn case_overrides(plan: &Plan, case: &Case) -> Result<Vec<Override>> {
+    let mut o = speeds::speed_overrides(&plan.speed_keys, case.speed_rpm);
     o.extend(parse_overrides(&plan.sets)?);
     if let Some(d) = &plan.duration {
         o.push(Override { path: "simulation.duration".into(), value: toml_string(d) });
@@ -252,12 +252,11 @@ fn case_overrides(plan: &Plan, table: &toml::Table, case: &Case) -> Result<Vec<O
     Ok(o)
 }
 
-/// A loaded scene ready to sweep: the plan and the scene table after `--set`.
+/// A loaded scene ready to sweep: the plan and the scene text.
 #[derive(Debug)]
 pub struct Sweep {
     /// The plan (what `sweep.json` records).
     pub plan: Plan,
-    table: toml::Table,
     /// The scene file's text as read when the sweep was planned: every case runs that, even if
     /// the file changes while the sweep runs.
     text: String,
@@ -265,7 +264,7 @@ pub struct Sweep {
 
 impl Sweep {
     fn load_case(&self, case: &Case) -> Result<LoadedScene> {
-        let overrides = case_overrides(&self.plan, &self.table, case)?;
+        let overrides = case_overrides(&self.plan, case)?;
         let path = Path::new(&self.plan.scene);
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         LoadedScene::from_str(&self.text, &self.plan.scene, dir, &overrides).map_err(|e| {
@@ -340,11 +339,7 @@ pub fn plan(spec: &SweepSpec) -> Result<Sweep> {
     let base =
         LoadedScene::from_str(&text, &spec.scene.display().to_string(), dir, &parse_overrides(&spec.sets)?)
             .map_err(|e| anyhow::anyhow!("{e}"))?;
-    let speed_keys: Vec<String> = speeds::speed_overrides(&base.table, 0.0)
-        .with_context(|| spec.scene.display().to_string())?
-        .into_iter()
-        .map(|o| o.path)
-        .collect();
+    let speed_keys = speeds::speed_keys(&base).with_context(|| spec.scene.display().to_string())?;
     let cases = grid::cases(&speeds_rpm, &varies)?;
     let mut plan = Plan {
         scene: spec.scene.display().to_string(),
@@ -361,7 +356,7 @@ pub fn plan(spec: &SweepSpec) -> Result<Sweep> {
         order: ORDER.into(),
         cases,
     };
-    let sweep = Sweep { plan: plan.clone(), table: base.table, text };
+    let sweep = Sweep { plan: plan.clone(), text };
     let first = sweep.load_case(&plan.cases[0])?;
     for case in &plan.cases[1..] {
         sweep.load_case(case)?;
@@ -396,7 +391,7 @@ pub fn plan(spec: &SweepSpec) -> Result<Sweep> {
         Some(w) => Some(resolve(w, &info, &all_names).context("--waterfall")?),
         None => None,
     };
-    Ok(Sweep { plan, table: sweep.table, text: sweep.text })
+    Ok(Sweep { plan, text: sweep.text })
 }
 
 fn io_err<E: std::fmt::Display>(what: &Path) -> impl Fn(E) -> anyhow::Error + '_ {

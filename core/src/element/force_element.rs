@@ -63,6 +63,11 @@ pub trait ForceElement: Send + Sync + Debug {
     }
     /// Write the signals' values from the last `apply`, in the order of `signals`.
     fn write_signals(&self, _out: &mut [f64]) {}
+    /// The keys of this element's scene table (when listed in `[[element]]`) that hold a speed
+    /// a sweep sets to each case's speed (`speed`), relative to the table; only keys it has.
+    fn speed_keys(&self) -> Vec<String> {
+        Vec::new()
+    }
 }
 
 /// Serde helper: `#[serde(skip)]` fields of bound elements.

@@ -156,6 +156,10 @@ impl LinearBearing {
 
 #[typetag::serde(name = "linear_bearing")]
 impl ForceElement for LinearBearing {
+    fn speed_keys(&self) -> Vec<String> {
+        self.speed.iter().map(|_| "speed".to_string()).collect()
+    }
+
     fn name(&self) -> Option<&str> {
         self.name.as_deref()
     }

@@ -63,6 +63,10 @@ impl Unbalance {
 
 #[typetag::serde(name = "unbalance")]
 impl ForceElement for Unbalance {
+    fn speed_keys(&self) -> Vec<String> {
+        self.speed.iter().map(|_| "speed".to_string()).collect()
+    }
+
     fn name(&self) -> Option<&str> {
         self.name.as_deref()
     }

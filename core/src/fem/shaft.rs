@@ -359,6 +359,10 @@ fn modal_damping(
 
 #[typetag::serde(name = "shaft")]
 impl Component for ShaftComponent {
+    fn speed_keys(&self) -> Vec<String> {
+        self.speed.iter().map(|_| "speed".to_string()).collect()
+    }
+
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         let asm = self.assemble()?;
         let n = asm.mass.nrows();

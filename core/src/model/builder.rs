@@ -41,6 +41,7 @@ pub struct ModelBuilder {
     origin: String,
     names: Vec<(String, String)>,
     flex_origins: Vec<String>,
+    declarations: Vec<super::Declarations>,
 }
 
 impl ModelBuilder {
@@ -196,6 +197,12 @@ impl ModelBuilder {
         self.elements.push((element, self.origin.clone()));
     }
 
+    /// Declare a component's signal groups and report sections (see [`super::Declarations`]);
+    /// the model keeps them in the order declared.
+    pub fn declare(&mut self, declarations: super::Declarations) {
+        self.declarations.push(declarations);
+    }
+
     /// Build a component, attributing errors to `origin`.
     pub fn add_component(
         &mut self,
@@ -280,6 +287,7 @@ impl ModelBuilder {
             ws,
             evaluations: 0,
             elements_on: ElementFilter::All,
+            declarations: self.declarations,
         })
     }
 }

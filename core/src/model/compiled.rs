@@ -34,6 +34,8 @@ pub struct Model {
     pub(super) ws: Workspace,
     pub(super) evaluations: u64,
     pub(super) elements_on: ElementFilter,
+    /// What the components declared to the front end, in scene order.
+    pub declarations: Vec<super::Declarations>,
 }
 
 /// Which elements `rhs` evaluates (analyses separate excitations from the rest).

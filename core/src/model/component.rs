@@ -26,4 +26,10 @@ pub trait Component: Send + Sync + Debug {
     ) -> Option<Result<OperatingReport, BuildError>> {
         None
     }
+
+    /// The keys of this component's scene table that hold a speed a sweep sets to each case's
+    /// speed (`speed`, `quasistatic.speed`), relative to the table; only keys the table has.
+    fn speed_keys(&self) -> Vec<String> {
+        Vec::new()
+    }
 }

@@ -11,6 +11,7 @@ mod builder;
 mod channel;
 mod compiled;
 mod component;
+mod declare;
 mod energy;
 mod operating;
 
@@ -18,6 +19,9 @@ pub use builder::{BuildPurpose, ModelBuilder};
 pub use channel::{Channel, ChannelSource};
 pub use compiled::{ElementFilter, Model};
 pub use component::Component;
+pub use declare::{
+    Declarations, Limit, ModelDeclarations, Per, Reference, SectionDecl, SectionItem, SignalGroup,
+};
 pub use energy::Energy;
 pub use operating::{Frequency, OperatingReport, OperatingRequest};
 

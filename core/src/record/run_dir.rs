@@ -29,6 +29,7 @@ pub const OUTPUTS: &[&str] = &[
     "index.json",
     "summary.json",
     "scene.toml",
+    "model.json",
     "checkpoint.bin",
     "report.html",
     "metrics.json",

@@ -586,20 +586,24 @@ impl LoadedScene {
         }
         // A model owns its elements, so each build reads them afresh from the scene table
         // (after overrides); one loaded scene can build many models (sweeps).
-        let listed = self.table.get("element").and_then(toml::Value::as_array).cloned().unwrap_or_default();
-        for (i, raw) in listed.into_iter().enumerate() {
-            let key = format!("element[{i}]");
-            b.set_origin(key.clone());
-            let mut raw = raw;
-            type_first(&mut raw);
-            let e: Box<dyn ForceElement> = serde_path_to_error::deserialize(raw).map_err(|err| {
-                let inner = serde_path(err.path());
-                let at = if inner.is_empty() { key.clone() } else { format!("{key}.{inner}") };
-                self.error(&at, messages::friendly(err.inner().message(), &at, &self.table))
-            })?;
-            b.add_element(e);
+        let listed = self.table.get("element").and_then(toml::Value::as_array).map_or(0, Vec::len);
+        for i in 0..listed {
+            b.set_origin(format!("element[{i}]"));
+            b.add_element(self.listed_element(i)?);
         }
         Ok(())
+    }
+
+    /// The `i`-th `[[element]]` of the table, read afresh.
+    fn listed_element(&self, i: usize) -> Result<Box<dyn ForceElement>, SceneError> {
+        let key = format!("element[{i}]");
+        let mut raw = self.table["element"][i].clone();
+        type_first(&mut raw);
+        serde_path_to_error::deserialize(raw).map_err(|err| {
+            let inner = serde_path(err.path());
+            let at = if inner.is_empty() { key.clone() } else { format!("{key}.{inner}") };
+            self.error(&at, messages::friendly(err.inner().message(), &at, &self.table))
+        })
     }
 
     fn build_error(&self, e: BuildError) -> SceneError {

@@ -8,6 +8,22 @@ use crate::model::{Model, OperatingReport, OperatingRequest};
 use std::cell::OnceCell;
 
 impl LoadedScene {
+    /// The key paths of every speed the scene's components and listed elements declare
+    /// ([`crate::model::Component::speed_keys`], `ForceElement::speed_keys`), as `--set` takes
+    /// them: `component.0.speed`, `component.2.quasistatic.speed`, `element.1.speed`.
+    pub fn speed_keys(&self) -> Result<Vec<String>, SceneError> {
+        let mut keys = Vec::new();
+        for (i, c) in self.scene.components.iter().enumerate() {
+            keys.extend(c.speed_keys().into_iter().map(|k| format!("component.{i}.{k}")));
+        }
+        let listed = self.table.get("element").and_then(toml::Value::as_array).map_or(0, Vec::len);
+        for i in 0..listed {
+            let e = self.listed_element(i)?;
+            keys.extend(e.speed_keys().into_iter().map(|k| format!("element.{i}.{k}")));
+        }
+        Ok(keys)
+    }
+
     /// The operating points at `speed` (rad/s; `None`: each component's own, else its node's
     /// shaft speed, else 0), of the component named `only` or of all of them. A name that no
     /// reporting component has is an error listing the names there are.
@@ -16,6 +32,22 @@ impl LoadedScene {
         speed: Option<f64>,
         traction: bool,
         only: Option<&str>,
+    ) -> Result<Vec<OperatingReport>, SceneError> {
+        self.operating_points_of(speed, traction, only, true)
+    }
+
+    /// The operating point at `speed` of the component named `name`, or `None` if it has none
+    /// (or there is no such component).
+    pub fn operating_point_of(&self, name: &str, speed: Option<f64>) -> Result<Option<OperatingReport>, SceneError> {
+        Ok(self.operating_points_of(speed, false, Some(name), false)?.into_iter().next())
+    }
+
+    fn operating_points_of(
+        &self,
+        speed: Option<f64>,
+        traction: bool,
+        only: Option<&str>,
+        named: bool,
     ) -> Result<Vec<OperatingReport>, SceneError> {
         let model: OnceCell<Result<Model, SceneError>> = OnceCell::new();
         let node_speed = |node: &str| -> Option<f64> {
@@ -36,7 +68,7 @@ impl LoadedScene {
         if let Some(Err(e)) = model.get() {
             return Err(e.clone());
         }
-        if let (Some(n), true) = (only, out.is_empty()) {
+        if let (Some(n), true, true) = (only, out.is_empty(), named) {
             // Only on this error path are the others asked, for their names.
             let names: Vec<_> = (self.scene.components.iter())
                 .filter(|c| c.operating_point(&request).is_some())

@@ -183,6 +183,10 @@ impl std::error::Error for RollerError {}
 
 #[typetag::serde(name = "cylindrical_roller_bearing")]
 impl Component for RollerBearingComponent {
+    fn speed_keys(&self) -> Vec<String> {
+        self.quasistatic.speed.iter().map(|_| "quasistatic.speed".to_string()).collect()
+    }
+
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         let model = self.model().map_err(build_error)?;
         self.operating(0.0).map_err(build_error)?;

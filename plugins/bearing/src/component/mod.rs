@@ -20,6 +20,7 @@
 //! cage, contact elements); `scene.rs` the reader of a scene's bearings. The spring element is
 //! [`crate::spring_element`], the thrust direction [`crate::thrust`].
 
+pub mod declare;
 mod dynamic;
 mod operating;
 mod outputs;
@@ -47,6 +48,7 @@ use crate::spring_element::Mounting;
 use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibrium};
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::model::{
+    Declarations,
     BuildError, BuildPurpose, Component, ModelBuilder, OperatingReport, OperatingRequest,
 };
 use raceway_core::units::Force;
@@ -274,6 +276,10 @@ impl BallBearingComponent {
 
 #[typetag::serde(name = "angular_contact_ball_bearing")]
 impl Component for BallBearingComponent {
+    fn speed_keys(&self) -> Vec<String> {
+        self.quasistatic.speed.iter().map(|_| "quasistatic.speed".to_string()).collect()
+    }
+
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         let geometry = self.geometry().map_err(build_error)?;
         self.check_life_friction(&geometry).map_err(build_error)?;
@@ -284,8 +290,25 @@ impl Component for BallBearingComponent {
             let mounting = self.mounting(&bearing).map_err(build_error)?;
             let spring = BallBearingSpring::new(self.name.clone(), node, self.spring, bearing, &mounting, b)?;
             b.add_element(Box::new(spring));
+            let mut d = self.declarations(node);
+            declare::force_spectrum(&mut d, format!("{}.force.y", self.name), "force of the spring bearing on its node");
+            b.declare(d);
             return Ok(());
         };
+        let mut d = self.declarations(node);
+        declare::dynamic(
+            &mut d,
+            &declare::DynamicDeclaration {
+                count: geometry.ball_count,
+                member: "ball",
+                note: format!("Free contact angle α0 = {:.2}°.", geometry.free_contact_angle.to_degrees()),
+                guide_radius: geometry.cage.map(|c| 0.5 * c.guide_clearance),
+                cage_ratio: Some((
+                    geometry.frequencies(1.0, geometry.free_contact_angle).cage,
+                    "kinematic at α0".into(),
+                )),
+            },
+        );
         let bearing = self.prepare_with(geometry).map_err(build_error)?;
         let mounting = self.mounting(&bearing).map_err(build_error)?;
         let prepared = Arc::new(PreparedDynamics::new(bearing, dy));
@@ -309,6 +332,7 @@ impl Component for BallBearingComponent {
                  (a rigid body named by `outer_ring`, on a `spring_damper` with a `preload`)",
             ));
         }
+        b.declare(d);
         self.build_dynamic(b, node, prepared)
     }
 
@@ -322,6 +346,13 @@ impl Component for BallBearingComponent {
 }
 
 impl BallBearingComponent {
+    /// An empty declaration of this bearing on `node`.
+    fn declarations(&self, node: &str) -> Declarations {
+        let mut d = Declarations::new(self.name.clone(), "angular_contact_ball_bearing");
+        d.body = declare::body_of(node);
+        d
+    }
+
     /// The Jones–Harris solution at the request's speed (or, with `traction`, the traction
     /// equilibrium), as JSON and as a table ([`report`]).
     fn operating_report(&self, request: &OperatingRequest<'_>) -> Result<OperatingReport, BuildError> {

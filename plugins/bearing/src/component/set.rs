@@ -197,6 +197,11 @@ impl BearingSetComponent {
 
 #[typetag::serde(name = "ball_bearing_set")]
 impl Component for BearingSetComponent {
+    fn speed_keys(&self) -> Vec<String> {
+        let q = self.bearing.get("quasistatic").and_then(toml::Value::as_table);
+        q.and_then(|q| q.get("speed")).map(|_| "bearing.quasistatic.speed".to_string()).into_iter().collect()
+    }
+
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
         for c in self.bearings(b)? {
             c.build(b).map_err(|mut e| {
