@@ -13,6 +13,9 @@ pub use crate::element::{Context, ForceElement, Loads, Resolver, SignalSpec};
 pub use crate::joint::{SpeedProfile, SpeedRef, Spin};
 pub use crate::kinematics::Kinematics;
 pub use crate::math::{Mat3, Quat, Vec3};
-pub use crate::model::{BuildPurpose, Component, Frequency, ModelBuilder, OperatingReport, OperatingRequest};
+pub use crate::model::{
+    BuildPurpose, Component, Declarations, Frequency, Limit, ModelBuilder, OperatingReport, OperatingRequest,
+    Per, Reference, SectionDecl, SectionItem, SignalGroup,
+};
 pub use crate::structure::{BodyRef, Structure};
 pub use crate::units::{self, Quantity};

@@ -98,9 +98,14 @@ impl Report<'_> {
                         part.missing.extend([gy, gz].iter().map(|g| missing_of(g)));
                         continue;
                     };
-                    part.charts.push(orbit_chart(&format!("{}: {title}, t = {}", d.name, span(&self.time)), &cy, &cz));
+                    part.charts.push(orbit_chart(
+                        &format!("{}: {title}, t = {}", d.name, span(&self.time)),
+                        &cy,
+                        &cz,
+                    ));
                     part.has_orbit = true;
-                    let r_max = cy.values.iter().zip(&cz.values).map(|(a, b)| a.hypot(*b)).fold(0.0, f64::max);
+                    let r_max =
+                        cy.values.iter().zip(&cz.values).map(|(a, b)| a.hypot(*b)).fold(0.0, f64::max);
                     let mut n = format!("largest excursion of the {title} {:.1} µm", r_max * 1e6);
                     if let Some(l) = limit {
                         let _ = write!(n, "; {} {:.1} µm", l.label, l.radius * 1e6);
@@ -161,7 +166,8 @@ impl Report<'_> {
                             "Amplitude spectrum of `{}` ({} of `{}`), expected lines marked.",
                             c.name, decl.caption, d.name
                         );
-                        let sub = self.spectrum_figure(&stem, &format!("spectrum of {}", c.name), &[c], &caption);
+                        let sub =
+                            self.spectrum_figure(&stem, &format!("spectrum of {}", c.name), &[c], &caption);
                         if !sub.drawn {
                             let why = sub.absent.as_deref().unwrap_or("not drawn");
                             let _ = writeln!(html, "<p class=\"absent\">{}</p>", super::html::text(why));
@@ -218,15 +224,19 @@ impl Report<'_> {
             return;
         }
         let unit = groups.first().map_or("", |g| g.unit.as_str());
-        let (k, shown) = if unit == "rad" { (180.0 / PI, "deg".to_string()) } else { display_unit(unit, &all) };
+        let (k, shown) =
+            if unit == "rad" { (180.0 / PI, "deg".to_string()) } else { display_unit(unit, &all) };
         let t_ms: Vec<f64> = self.time.iter().map(|t| t * 1e3).collect();
         let scale = |x: &[f64]| x.iter().map(|a| a * k).collect::<Vec<_>>();
-        let mut chart = Chart::new(&format!("{}: {title}", d.name), "time (ms)", &format!("{y_label} ({shown})"));
+        let mut chart =
+            Chart::new(&format!("{}: {title}", d.name), "time (ms)", &format!("{y_label} ({shown})"));
         let mut means = Vec::new();
         for ((g, m), col) in recorded.iter().zip(COLOURS.iter().cycle()) {
             let Some(first) = m.first() else { continue };
-            chart = chart
-                .series(Series::line(&format!("{}, {} 0", g.legend, g.member), t_ms.clone(), scale(&first.values)).color(*col));
+            chart = chart.series(
+                Series::line(&format!("{}, {} 0", g.legend, g.member), t_ms.clone(), scale(&first.values))
+                    .color(*col),
+            );
             if with_envelope && m.len() > 1 {
                 let (lo, hi) = envelope(m);
                 chart = chart

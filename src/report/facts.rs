@@ -1,13 +1,17 @@
 //! The run-facts table of a report: scene, status, duration, steps, wall time, samples and the
 //! shaft speed, from `summary.json`.
 
+use super::Report;
 use super::format::{fmt_rate, fmt_time};
 use super::html::{self, esc};
-use super::Report;
 use super::lines::ShaftSpeed;
 
 impl Report<'_> {
-    pub(super) fn facts_html(&self, summary: Option<&serde_json::Value>, speed: Option<&ShaftSpeed>) -> String {
+    pub(super) fn facts_html(
+        &self,
+        summary: Option<&serde_json::Value>,
+        speed: Option<&ShaftSpeed>,
+    ) -> String {
         let mut s = String::from("<h2 id=\"facts\">Run</h2>\n");
         let Some(j) = summary else {
             s.push_str("<p class=\"absent\"><strong>Absent</strong>: no readable <code>summary.json</code> in the run directory.</p>\n");
@@ -75,5 +79,4 @@ impl Report<'_> {
         s.push_str(&html::facts(&rows));
         s
     }
-
 }

@@ -193,7 +193,6 @@ impl Report<'_> {
         }
         s
     }
-
 }
 
 /// `bw`, `fw` or the whirl's name, for short labels.
@@ -204,4 +203,3 @@ fn whirl_short(w: raceway_core::analysis::Whirl) -> &'static str {
         other => other.as_str(),
     }
 }
-

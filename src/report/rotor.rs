@@ -5,10 +5,10 @@ use super::format::{capitalise, fmt_rate, span, stats_table};
 use super::html::{self, esc, text};
 use super::scene::RotorNode;
 use super::{IMAGES, MIN_SPECTRUM_SAMPLES, ORBIT, PEAKS, Report, RunUpPeak, SPECTRUM, Section, TRACE};
+use crate::plot::Chart;
 use crate::plot::channels::{display_unit, orbit_chart, time_trace_chart};
 use crate::plot::run_data::Channel;
 use crate::plot::spectrum_chart::{SpectrumChart, spectrum_chart};
-use crate::plot::Chart;
 use raceway_core::analysis::runup::{self, RunUpOptions, RunUpPoint, run_up};
 use raceway_core::analysis::spectrum::peaks;
 use raceway_core::joint::SpeedProfile;
@@ -154,7 +154,13 @@ impl Report<'_> {
     }
 
     /// A spectrum figure of `channels` with the expected lines and a table of peaks.
-    pub(super) fn spectrum_figure(&mut self, stem: &str, title: &str, channels: &[&Channel], caption: &str) -> Section {
+    pub(super) fn spectrum_figure(
+        &mut self,
+        stem: &str,
+        title: &str,
+        channels: &[&Channel],
+        caption: &str,
+    ) -> Section {
         let Some(rate) = self.rate else {
             return Section::absent("the run holds fewer than two samples");
         };
@@ -257,5 +263,4 @@ impl Report<'_> {
             &format!("Amplitude spectrum of `{name}`, expected lines marked."),
         )
     }
-
 }

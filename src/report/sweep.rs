@@ -71,9 +71,10 @@ const ORDER_BAND: f64 = 0.02;
 /// from the scene of the sweep's first completed case at that case's speed.
 fn expected_orders(dir: &Path, json: &serde_json::Value) -> Vec<(String, f64)> {
     let mut out = vec![("1×".to_string(), 1.0), ("2×".to_string(), 2.0)];
-    let first = json.get("cases").and_then(|c| c.as_array()).and_then(|cases| {
-        cases.iter().find(|c| str_of(c, "status") == Some("completed"))
-    });
+    let first = json
+        .get("cases")
+        .and_then(|c| c.as_array())
+        .and_then(|cases| cases.iter().find(|c| str_of(c, "status") == Some("completed")));
     let Some(first) = first else { return out };
     let rpm = first.get("speed_rpm").and_then(serde_json::Value::as_f64).unwrap_or(0.0);
     let case = str_of(first, "dir").map(|d| dir.join("cases").join(d)).unwrap_or_default();

@@ -83,7 +83,11 @@ mod tests {
         assert_eq!(o[0], Override { path: "component.0.speed".into(), value: "\"5400 rpm\"".into() });
         let swept = LoadedScene::from_str(&text, "test.toml", std::path::PathBuf::new(), &o);
         let swept = swept.unwrap();
-        assert_eq!(swept.table["component"][0]["speed"].as_str(), Some("5400 rpm"), "the ramp becomes the constant");
+        assert_eq!(
+            swept.table["component"][0]["speed"].as_str(),
+            Some("5400 rpm"),
+            "the ramp becomes the constant"
+        );
         assert_eq!(swept.table["element"][1]["speed"].as_str(), Some("5400 rpm"));
         assert!(swept.table["element"][2].get("speed").is_none(), "no key is added");
     }

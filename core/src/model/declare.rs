@@ -191,7 +191,15 @@ pub struct ModelDeclarations {
 impl SignalGroup {
     /// A group of `channels` with the given identifier, label, legend, unit, kind and member
     /// noun.
-    pub fn new(id: &str, label: &str, legend: &str, unit: &str, per: Per, member: &str, channels: Vec<String>) -> Self {
+    pub fn new(
+        id: &str,
+        label: &str,
+        legend: &str,
+        unit: &str,
+        per: Per,
+        member: &str,
+        channels: Vec<String>,
+    ) -> Self {
         SignalGroup {
             id: id.into(),
             label: label.into(),

@@ -38,7 +38,11 @@ impl LoadedScene {
 
     /// The operating point at `speed` of the component named `name`, or `None` if it has none
     /// (or there is no such component).
-    pub fn operating_point_of(&self, name: &str, speed: Option<f64>) -> Result<Option<OperatingReport>, SceneError> {
+    pub fn operating_point_of(
+        &self,
+        name: &str,
+        speed: Option<f64>,
+    ) -> Result<Option<OperatingReport>, SceneError> {
         Ok(self.operating_points_of(speed, false, Some(name), false)?.into_iter().next())
     }
 

@@ -297,7 +297,8 @@ pub fn run(scene: &LoadedScene, opts: RunOptions) -> Result<RunSummary, RunError
     let io =
         |e: std::io::Error, name: &str| RunError::Io { dir: dir.file(name).display().to_string(), source: e };
     dir.write_atomic("scene.toml", scene_text.as_bytes()).map_err(|e| io(e, "scene.toml"))?;
-    let declared = ModelDeclarations { version: ModelDeclarations::VERSION, components: model.declarations.clone() };
+    let declared =
+        ModelDeclarations { version: ModelDeclarations::VERSION, components: model.declarations.clone() };
     let declared = serde_json::to_vec_pretty(&declared).expect("declarations serialise");
     dir.write_atomic("model.json", &declared).map_err(|e| io(e, "model.json"))?;
     driver::write_summary(&dir, &summary).map_err(|e| io(e, "summary.json"))?;

@@ -15,6 +15,8 @@
 //! `raceway_core::prelude`, and `src/bin/raceway-user.rs` is the raceway CLI with this crate
 //! linked in.
 
+pub mod magnetic;
+
 use raceway_core::prelude::*;
 use raceway_core::units::{Dimension, Force, Kind};
 use raceway_tribology::traction::{TractionInput, TractionLaw};

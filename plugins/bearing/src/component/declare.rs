@@ -95,7 +95,12 @@ pub fn dynamic(d: &mut Declarations, spec: &DynamicDeclaration) {
                 mean_in_caption: false,
             },
             SectionItem::Stats {
-                groups: groups(&["inner_contact_angle", "inner_slip_speed", "outer_contact_angle", "outer_slip_speed"]),
+                groups: groups(&[
+                    "inner_contact_angle",
+                    "inner_slip_speed",
+                    "outer_contact_angle",
+                    "outer_slip_speed",
+                ]),
             },
         ],
     });
@@ -158,7 +163,9 @@ mod tests {
         for s in &d.sections {
             for item in &s.items {
                 let named: Vec<&String> = match item {
-                    SectionItem::Traces { groups, .. } | SectionItem::Stats { groups } => groups.iter().collect(),
+                    SectionItem::Traces { groups, .. } | SectionItem::Stats { groups } => {
+                        groups.iter().collect()
+                    }
                     SectionItem::Orbit { y, z, .. } => vec![y, z],
                     SectionItem::Deviation { group, .. }
                     | SectionItem::Spectrum { group }

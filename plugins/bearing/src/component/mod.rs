@@ -48,8 +48,7 @@ use crate::spring_element::Mounting;
 use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibrium};
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::model::{
-    Declarations,
-    BuildError, BuildPurpose, Component, ModelBuilder, OperatingReport, OperatingRequest,
+    BuildError, BuildPurpose, Component, Declarations, ModelBuilder, OperatingReport, OperatingRequest,
 };
 use raceway_core::units::Force;
 use raceway_tribology::hertz::HertzMethod;
@@ -291,7 +290,11 @@ impl Component for BallBearingComponent {
             let spring = BallBearingSpring::new(self.name.clone(), node, self.spring, bearing, &mounting, b)?;
             b.add_element(Box::new(spring));
             let mut d = self.declarations(node);
-            declare::force_spectrum(&mut d, format!("{}.force.y", self.name), "force of the spring bearing on its node");
+            declare::force_spectrum(
+                &mut d,
+                format!("{}.force.y", self.name),
+                "force of the spring bearing on its node",
+            );
             b.declare(d);
             return Ok(());
         };
