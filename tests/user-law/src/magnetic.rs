@@ -48,7 +48,7 @@ impl Component for MagneticBearing {
         if !(self.force_per_amp > 0.0 && self.force_per_amp.is_finite()) {
             return Err(BuildError::at("force_per_amp", "must be a positive number of N/A"));
         }
-        if !(self.air_gap.value() > 0.0) {
+        if self.air_gap.value().is_nan() || self.air_gap.value() <= 0.0 {
             return Err(BuildError::at("air_gap", "must be positive"));
         }
         b.add_element(Box::new(MagneticForce { spec: self.clone(), node: None, last: [0.0; 4] }));
