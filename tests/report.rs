@@ -127,6 +127,24 @@ fn dynamic_bearing_run_gets_every_section() {
     ] {
         assert!(names.iter().any(|n| n == f), "{f} not written: {names:?}");
     }
+    // The ball and cage sections are now the bearing's declarations drawn by the generic
+    // section kinds; their numbers are those the report gave when it named the ball bearing's
+    // channels itself (regression values from that report, same scene and options).
+    for number in [
+        "inner 19.55°, outer 16.75°",
+        "α0 = 15.00°",
+        "19.5775",
+        "66.3480",
+        "16.7745",
+        "72.5482",
+        "excursion of the cage centre 0.6 µm",
+        "radial guide clearance 200.0 µm",
+        "mean cage speed 429.50 rad/s, RMS fluctuation 2.744 rad/s",
+        "kinematic at α0: 427.90 rad/s (the mean is 1.0037 of it)",
+        "largest land eccentricity ratio 0.003",
+    ] {
+        assert!(html.contains(number), "the report lacks {number:?}");
+    }
     // at a constant speed there is no run-up; everything else is drawn
     assert_eq!(html.matches("<strong>Absent</strong>").count(), 1, "only the run-up is absent");
     assert!(s.section("run-up").unwrap().note.as_deref().unwrap().contains("not a ramp"));
