@@ -1,5 +1,8 @@
 //! Validation of the elastic rotor (issue 3) against closed forms and the reference FE numbers
 //! of physics-notes §6 (checks/rotor_fe.py).
+//!
+//! (Over 600 lines, kept whole: one idea, the elastic rotor's validation cases, which share the
+//! scenes and helpers at the top.)
 
 mod common;
 

@@ -5,6 +5,9 @@
 //! measured with the embedded font so that no label is clipped, tick labels are ours
 //! (`axis.rs`), and lines are clipped to the plot area before they are drawn (plotters would
 //! squash points outside the range onto its edge).
+//!
+//! (Kept whole at about 1000 lines: one idea, laying out and drawing one chart; plotters' own
+//! chart builder is not used for the reasons in ARCHITECTURE.md, "src/plot".)
 
 use anyhow::{Result, anyhow, bail};
 use plotters::coord::Shift;

@@ -1,6 +1,9 @@
 //! Hydrodynamic forces of the cage: ball–pocket film and cage guide land (physics-notes §5.1,
 //! §5.2).
 //!
+//! (Over 600 lines, kept whole: one idea, the cage's two hydrodynamic contacts and their trait,
+//! whose laws share the film integrals.)
+//!
 //! * [`PocketHydrodynamics`], built-in `"brewe_hamrock"`: the isoviscous-rigid point-contact
 //!   film of Brewe, Hamrock & Taylor (1979, *Effect of geometry on hydrodynamic film thickness*,
 //!   ASME J. Lubr. Technol. 101:231–239; constants as in Hamrock's texts, notes §5.1 and §9
