@@ -5,7 +5,7 @@
 //! side when the section holds an orbit, wide ones stacked otherwise), spectra their own.
 
 use super::format::{capitalise, envelope, file_stem, mean, span, stats_table};
-use super::html::esc;
+use super::html::{Block, Style};
 use super::{ORBIT, Report, Section};
 use crate::plot::channels::{display_unit, orbit_chart};
 use crate::plot::run_data::Channel;
@@ -53,15 +53,14 @@ impl Report<'_> {
                         section.absent = Some("the run holds fewer than two samples".into());
                         continue;
                     }
-                    let _ = writeln!(
-                        section.html,
-                        "<h3><code>{}</code> ({})</h3>",
-                        esc(&d.name),
-                        esc(&d.kind.replace('_', " "))
-                    );
-                    let (drawn, html, absent) = self.declared_part(d, decl);
+                    section.blocks.push(Block::Heading(format!(
+                        "`{}` ({})",
+                        d.name,
+                        d.kind.replace('_', " ")
+                    )));
+                    let (drawn, blocks, absent) = self.declared_part(d, decl);
                     section.drawn |= drawn;
-                    section.html.push_str(&html);
+                    section.blocks.extend(blocks);
                     missing.extend(absent);
                 }
             }
@@ -78,11 +77,11 @@ impl Report<'_> {
         group.channels.iter().filter_map(|c| self.channel(c)).collect()
     }
 
-    /// One component's part of a section: whether anything was drawn, its HTML, and the
+    /// One component's part of a section: whether anything was drawn, its content, and the
     /// groups it lacked (`` `left.guide.speed` ``, ...).
-    fn declared_part(&mut self, d: &Declarations, decl: &SectionDecl) -> (bool, String, Vec<String>) {
+    fn declared_part(&mut self, d: &Declarations, decl: &SectionDecl) -> (bool, Vec<Block>, Vec<String>) {
         let mut part = Part::default();
-        let mut html = String::new();
+        let mut blocks = Vec::new();
         let mut drawn = false;
         let group = |id: &str| d.group(id);
         for item in &decl.items {
@@ -170,10 +169,10 @@ impl Report<'_> {
                             self.spectrum_figure(&stem, &format!("spectrum of {}", c.name), &[c], &caption);
                         if !sub.drawn {
                             let why = sub.absent.as_deref().unwrap_or("not drawn");
-                            let _ = writeln!(html, "<p class=\"absent\">{}</p>", super::html::text(why));
+                            blocks.push(Block::Text(Style::Absent, why.to_string()));
                         }
                         drawn |= sub.drawn;
-                        html.push_str(&sub.html);
+                        blocks.extend(sub.blocks);
                     }
                 }
             }
@@ -188,14 +187,14 @@ impl Report<'_> {
             let stem = format!("{}_{}", file_stem(&decl.id), file_stem(&d.name));
             let (ok, h) = self.figure(&stem, &part.charts, columns, size, &caption);
             drawn |= ok;
-            html.push_str(&h);
+            blocks.push(h);
         } else if !part.notes.is_empty() {
-            let _ = writeln!(html, "<p>{}.</p>", super::html::text(&capitalise(&part.notes.join("; "))));
+            blocks.push(Block::Text(Style::Plain, format!("{}.", capitalise(&part.notes.join("; ")))));
         }
         if !part.stats.is_empty() {
-            html.push_str(&stats_table(&part.stats.iter().collect::<Vec<_>>()));
+            blocks.push(stats_table(&part.stats.iter().collect::<Vec<_>>()));
         }
-        (drawn, html, part.missing)
+        (drawn, blocks, part.missing)
     }
 
     /// A panel of the first member of each group against time, with the envelope over the

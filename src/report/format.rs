@@ -1,6 +1,6 @@
 //! Small formatting and statistics helpers of the report.
 
-use super::html::{self, esc};
+use super::html::Block;
 use crate::plot::channels::display_unit;
 use crate::plot::run_data::Channel;
 
@@ -27,7 +27,7 @@ pub(super) fn mean(v: &[f64]) -> f64 {
 }
 
 /// Mean, min, max and peak-to-peak of channels, in units that suit them.
-pub(super) fn stats_table(ch: &[&Channel]) -> String {
+pub(super) fn stats_table(ch: &[&Channel]) -> Block {
     let rows: Vec<Vec<String>> = ch
         .iter()
         .map(|c| {
@@ -36,16 +36,17 @@ pub(super) fn stats_table(ch: &[&Channel]) -> String {
             let lo = finite.iter().copied().fold(f64::INFINITY, f64::min);
             let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             vec![
-                format!("<code>{}</code>", esc(&c.name)),
+                format!("`{}`", c.name),
                 format!("{:.4}", mean(&finite) * k),
                 format!("{:.4}", lo * k),
                 format!("{:.4}", hi * k),
                 format!("{:.4}", (hi - lo) * k),
-                esc(&unit),
+                unit,
             ]
         })
         .collect();
-    html::table(&["channel", "mean", "min", "max", "peak to peak", "unit"], &rows)
+    let header = ["channel", "mean", "min", "max", "peak to peak", "unit"].map(String::from).to_vec();
+    Block::Table(header, rows)
 }
 
 /// A file-name-safe version of a component name.
@@ -96,6 +97,6 @@ mod tests {
         let (lo, hi) = envelope(&[c(vec![1.0, f64::NAN, 3.0]), c(vec![2.0, 5.0, -1.0])]);
         assert_eq!(lo, vec![1.0, 5.0, -1.0]);
         assert_eq!(hi, vec![2.0, 5.0, 3.0]);
-        assert_eq!(html::text("a `b<c` d"), "a <code>b&lt;c</code> d");
+        assert_eq!(super::super::html::text("a `b<c` d"), "a <code>b&lt;c</code> d");
     }
 }

@@ -1,4 +1,5 @@
-//! A small HTML writer for the report: escaping, tables, and the page around the sections.
+//! A small HTML writer for the report: escaping, tables, and the one template that turns the
+//! sections' data ([`Block`]s: text, figures, tables) into the page.
 
 use std::fmt::Write as _;
 
@@ -56,6 +57,107 @@ pub fn facts(rows: &[(&str, String)]) -> String {
         let _ = writeln!(s, "<tr><th>{}</th><td>{v}</td></tr>", esc(k));
     }
     s.push_str("</table>\n");
+    s
+}
+
+/// What a section returns: its content as data, rendered by [`render`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Block {
+    /// A sub-heading, text with `` `code` `` spans.
+    Heading(String),
+    /// A paragraph, text with `` `code` `` spans and `**strong**` parts, in a style.
+    Text(Style, String),
+    /// A figure: the image's path relative to the page, its caption (text with code spans) and
+    /// the SVG versions (relative paths).
+    Figure {
+        /// Image path.
+        src: String,
+        /// Caption.
+        caption: String,
+        /// SVG files.
+        svgs: Vec<String>,
+    },
+    /// A table: header and rows of cells (cells are text with code spans).
+    Table(Vec<String>, Vec<Vec<String>>),
+    /// A collapsed part with its summary line.
+    Details(String, Vec<Block>),
+    /// A data file beside the page: its relative path.
+    Data(String),
+}
+
+/// The style of a paragraph.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// Body text.
+    Plain,
+    /// A side note.
+    Note,
+    /// Something missing or not drawn.
+    Absent,
+}
+
+/// Text with code spans and `**strong**` parts.
+fn rich(s: &str) -> String {
+    let mut out = String::new();
+    for (i, part) in s.split("**").enumerate() {
+        if i % 2 == 1 {
+            let _ = write!(out, "<strong>{}</strong>", text(part));
+        } else {
+            out.push_str(&text(part));
+        }
+    }
+    out
+}
+
+/// The HTML of `blocks`, the one template of every section.
+pub fn render(blocks: &[Block]) -> String {
+    let mut s = String::new();
+    for b in blocks {
+        match b {
+            Block::Heading(t) => {
+                let _ = writeln!(s, "<h3>{}</h3>", text(t));
+            }
+            Block::Text(style, t) => {
+                let class = match style {
+                    Style::Plain => "",
+                    Style::Note => " class=\"note\"",
+                    Style::Absent => " class=\"absent\"",
+                };
+                let _ = writeln!(s, "<p{class}>{}</p>", rich(t));
+            }
+            Block::Figure { src, caption, svgs } => {
+                let links: Vec<String> = svgs
+                    .iter()
+                    .map(|p| format!("<a href=\"{}\">{}</a>", esc(p), esc(p.rsplit('/').next().unwrap_or(p))))
+                    .collect();
+                let svg =
+                    if links.is_empty() { String::new() } else { format!(" (SVG: {})", links.join(", ")) };
+                let _ = writeln!(
+                    s,
+                    "<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}{svg}</figcaption></figure>",
+                    esc(src),
+                    esc(caption),
+                    text(caption)
+                );
+            }
+            Block::Table(header, rows) => {
+                let header: Vec<&str> = header.iter().map(String::as_str).collect();
+                let rows: Vec<Vec<String>> =
+                    rows.iter().map(|r| r.iter().map(|c| text(c)).collect()).collect();
+                s.push_str(&table(&header, &rows));
+            }
+            Block::Data(href) => {
+                let name = href.rsplit('/').next().unwrap_or(href);
+                let _ =
+                    writeln!(s, "<p class=\"note\">Data: <a href=\"{}\">{}</a>.</p>", esc(href), esc(name));
+            }
+            Block::Details(summary, inner) => {
+                let _ = writeln!(s, "<details><summary>{}</summary>", text(summary));
+                s.push_str(&render(inner));
+                s.push_str("</details>\n");
+            }
+        }
+    }
     s
 }
 

@@ -49,7 +49,7 @@ use crate::plot::run_data::{Channel, RunData};
 use crate::plot::spectrum_chart::Marker;
 use crate::plot::{Chart, save_grid_png};
 use anyhow::{Context as _, Result};
-use html::{esc, text};
+use html::{Block, Style, esc, text};
 use scene::SceneInfo;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -196,7 +196,7 @@ pub fn write_report_with(dir: &Path, opts: &ReportOptions) -> Result<ReportSumma
         } else if let Some(n) = &s.absent {
             status.note = Some(n.clone());
         }
-        body.push_str(&s.html);
+        body.push_str(&html::render(&s.blocks));
         r.sections.push(status);
     }
 
@@ -250,24 +250,24 @@ pub fn write_report_with(dir: &Path, opts: &ReportOptions) -> Result<ReportSumma
     })
 }
 
-/// What a section produced.
+/// What a section produced: its content as data ([`html::Block`]), rendered by the page.
 #[derive(Default)]
 struct Section {
     drawn: bool,
-    html: String,
+    blocks: Vec<Block>,
     /// Why it is absent, or (when drawn) what was left out.
     absent: Option<String>,
 }
 
 impl Section {
     fn absent(why: impl Into<String>) -> Self {
-        Section { drawn: false, html: String::new(), absent: Some(why.into()) }
+        Section { drawn: false, blocks: Vec::new(), absent: Some(why.into()) }
     }
 
     /// What the run did not record: a note under the plots drawn, or why nothing was.
     fn missing(&mut self, why: String) {
         if self.drawn {
-            let _ = writeln!(self.html, "<p class=\"absent\">{}</p>", text(&why));
+            self.blocks.push(Block::Text(Style::Absent, why.clone()));
         }
         self.absent = Some(why);
     }
@@ -338,8 +338,8 @@ impl<'a> Report<'a> {
         self.index.contains_key(name)
     }
 
-    /// Writes `charts` as `report/<stem>.png` (and SVGs) and returns the figure's HTML; a chart
-    /// that cannot be drawn gives a note instead.
+    /// Writes `charts` as `report/<stem>.png` (and SVGs) and returns the figure; a chart that
+    /// cannot be drawn gives a note instead.
     pub(super) fn figure(
         &mut self,
         stem: &str,
@@ -347,21 +347,14 @@ impl<'a> Report<'a> {
         columns: usize,
         size: (u32, u32),
         caption: &str,
-    ) -> (bool, String) {
+    ) -> (bool, Block) {
         let file = format!("{stem}.png");
         let path = self.img_dir.join(&file);
         if let Err(e) = save_grid_png(&path, charts, columns, size.0, size.1) {
-            return (
-                false,
-                format!(
-                    "<p class=\"absent\">Could not draw {}: {}</p>\n",
-                    esc(&file),
-                    esc(&format!("{e:#}"))
-                ),
-            );
+            return (false, Block::Text(Style::Absent, format!("Could not draw `{file}`: {e:#}")));
         }
         self.images.push(path);
-        let mut svg_links = Vec::new();
+        let mut svgs = Vec::new();
         if self.svg {
             for (k, c) in charts.iter().enumerate() {
                 let name =
@@ -369,23 +362,13 @@ impl<'a> Report<'a> {
                 let p = self.img_dir.join(&name);
                 match c.save_svg(&p, size.0, size.1) {
                     Ok(()) => {
-                        svg_links.push(format!("<a href=\"{IMAGES}/{}\">{}</a>", esc(&name), esc(&name)));
+                        svgs.push(format!("{IMAGES}/{name}"));
                         self.svgs.push(p);
                     }
                     Err(e) => self.notes.push(format!("SVG {name} not written: {e:#}")),
                 }
             }
         }
-        let svg =
-            if svg_links.is_empty() { String::new() } else { format!(" (SVG: {})", svg_links.join(", ")) };
-        (
-            true,
-            format!(
-                "<figure><img src=\"{IMAGES}/{}\" alt=\"{}\"><figcaption>{}{svg}</figcaption></figure>\n",
-                esc(&file),
-                esc(caption),
-                text(caption)
-            ),
-        )
+        (true, Block::Figure { src: format!("{IMAGES}/{file}"), caption: caption.to_string(), svgs })
     }
 }

@@ -2,7 +2,7 @@
 //! spectra of the lateral and axial displacement with the expected lines.
 
 use super::format::{capitalise, fmt_rate, span, stats_table};
-use super::html::{self, esc, text};
+use super::html::{Block, Style};
 use super::scene::RotorNode;
 use super::{IMAGES, MIN_SPECTRUM_SAMPLES, ORBIT, PEAKS, Report, RunUpPeak, SPECTRUM, Section, TRACE};
 use crate::plot::Chart;
@@ -32,9 +32,8 @@ impl Report<'_> {
             return Section::absent("the run holds fewer than two samples");
         }
         let mut s = Section { drawn: false, ..Section::default() };
-        let _ =
-            writeln!(s.html, "<p>{}: <code>{}</code>.</p>", text(&capitalise(&node.what)), esc(&node.node));
-        s.html.push_str(&stats_table(&ch.iter().flatten().collect::<Vec<_>>()));
+        s.blocks.push(Block::Text(Style::Plain, format!("{}: `{}`.", capitalise(&node.what), node.node)));
+        s.blocks.push(stats_table(&ch.iter().flatten().collect::<Vec<_>>()));
         if let (Some(y), Some(z)) = (&ch[0], &ch[1]) {
             let title = format!("orbit of {}, t = {}", node.node, span(&self.time));
             let (ok, h) = self.figure(
@@ -45,7 +44,7 @@ impl Report<'_> {
                 &format!("Orbit of `{}` (u_y, u_z), start and end marked.", node.node),
             );
             s.drawn |= ok;
-            s.html.push_str(&h);
+            s.blocks.push(h);
         } else {
             s.absent = Some("no orbit: u_y and u_z are not both recorded".into());
         }
@@ -53,7 +52,7 @@ impl Report<'_> {
         let (ok, h) =
             self.figure("rotor_traces", &traces, 1, TRACE, &format!("Time traces of `{}`.", node.node));
         s.drawn |= ok;
-        s.html.push_str(&h);
+        s.blocks.push(h);
         s
     }
 
@@ -100,9 +99,8 @@ impl Report<'_> {
         .dashed("u_z half peak-to-peak", xs(&pz), ys(&pz))
         .vline(rpm(top.speed), &format!("peak {:.0} rpm", rpm(top.speed)));
         let mut s = Section::default();
-        let _ = writeln!(
-            s.html,
-            "<p>Peak orbit radius <strong>{:.4} {unit}</strong> at <strong>{:.0} rpm</strong>; u_y peaks at {:.4} {unit} ({:.0} rpm), u_z at {:.4} {unit} ({:.0} rpm). Windows of {} revolutions; in a run-up the peak lags the steady critical speed by more the faster the ramp.</p>",
+        s.blocks.push(Block::Text(Style::Plain, format!(
+            "Peak orbit radius **{:.4} {unit}** at **{:.0} rpm**; u_y peaks at {:.4} {unit} ({:.0} rpm), u_z at {:.4} {unit} ({:.0} rpm). Windows of {} revolutions; in a run-up the peak lags the steady critical speed by more the faster the ramp.",
             top.amplitude * scale,
             rpm(top.speed),
             ty.amplitude * scale,
@@ -110,7 +108,7 @@ impl Report<'_> {
             tz.amplitude * scale,
             rpm(tz.speed),
             opts.revolutions
-        );
+        )));
         let (ok, h) = self.figure(
             "runup",
             &[chart],
@@ -119,7 +117,7 @@ impl Report<'_> {
             &format!("Amplitude of `{}` against the instantaneous shaft speed of the ramp.", node.node),
         );
         s.drawn = ok;
-        s.html.push_str(&h);
+        s.blocks.push(h);
         let mut csv = String::from("speed_rpm,time_s,orbit_radius_m,u_y_amplitude_m,u_z_amplitude_m\n");
         for ((o, a), b) in orbit.iter().zip(&py).zip(&pz) {
             let _ =
@@ -127,12 +125,7 @@ impl Report<'_> {
         }
         let path = self.img_dir.join("runup.csv");
         match std::fs::write(&path, csv) {
-            Ok(()) => {
-                let _ = writeln!(
-                    s.html,
-                    "<p class=\"note\">Data: <a href=\"{IMAGES}/runup.csv\">runup.csv</a>.</p>"
-                );
-            }
+            Ok(()) => s.blocks.push(Block::Data(format!("{IMAGES}/runup.csv"))),
             Err(e) => self.notes.push(format!("cannot write {}: {e}", path.display())),
         }
         self.run_up_peak = Some(RunUpPeak {
@@ -177,19 +170,19 @@ impl Report<'_> {
             Ok(c) => c,
             Err(e) => return Section::absent(format!("no spectrum: {e}")),
         };
-        let (ok, mut h) = self.figure(stem, std::slice::from_ref(&sc.chart), 1, SPECTRUM, caption);
-        let _ = writeln!(
-            h,
-            "<p class=\"note\">Hann window, mean removed, {} samples at {}: bins of {:.2} Hz; lines closer than about 3 bins are not resolved.</p>",
+        let (ok, h) = self.figure(stem, std::slice::from_ref(&sc.chart), 1, SPECTRUM, caption);
+        let mut blocks = vec![h];
+        blocks.push(Block::Text(Style::Note, format!(
+            "Hann window, mean removed, {} samples at {}: bins of {:.2} Hz; lines closer than about 3 bins are not resolved.",
             self.time.len(),
             fmt_rate(rate),
             sc.resolution
-        );
-        h.push_str(&self.peaks_table(channels, &sc));
-        Section { drawn: ok, html: h, absent: None }
+        )));
+        blocks.extend(self.peaks_table(channels, &sc));
+        Section { drawn: ok, blocks, absent: None }
     }
 
-    pub(super) fn peaks_table(&self, channels: &[&Channel], sc: &SpectrumChart) -> String {
+    pub(super) fn peaks_table(&self, channels: &[&Channel], sc: &SpectrumChart) -> Option<Block> {
         let mut rows = Vec::new();
         for (c, s) in channels.iter().zip(&sc.spectra) {
             let (k, unit) = display_unit(&c.unit, &s.amplitudes);
@@ -201,28 +194,23 @@ impl Report<'_> {
                         (a.frequency - p.frequency).abs().total_cmp(&(b.frequency - p.frequency).abs())
                     })
                     .map(|m| {
-                        format!(
-                            "{} ({:+.2} bins)",
-                            esc(&m.label),
-                            (p.frequency - m.frequency) / sc.resolution
-                        )
+                        format!("{} ({:+.2} bins)", m.label, (p.frequency - m.frequency) / sc.resolution)
                     })
                     .unwrap_or_default();
                 rows.push(vec![
-                    format!("<code>{}</code>", esc(&c.name)),
+                    format!("`{}`", c.name),
                     format!("{:.2}", p.frequency),
-                    format!("{:.4} {}", p.amplitude * k, esc(&unit)),
+                    format!("{:.4} {unit}", p.amplitude * k),
                     near,
                 ]);
             }
         }
         if rows.is_empty() {
-            return String::new();
+            return None;
         }
-        format!(
-            "<details><summary>Largest peaks</summary>\n{}</details>\n",
-            html::table(&["channel", "frequency (Hz)", "amplitude", "nearest marked line"], &rows)
-        )
+        let header =
+            ["channel", "frequency (Hz)", "amplitude", "nearest marked line"].map(String::from).to_vec();
+        Some(Block::Details("Largest peaks".into(), vec![Block::Table(header, rows)]))
     }
 
     pub(super) fn lateral_spectrum(&mut self, rotor: Option<&RotorNode>) -> Section {
