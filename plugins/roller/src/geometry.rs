@@ -174,6 +174,8 @@ pub struct FlangeContact {
     pub k_series: f64,
     /// Half the axial play (m): the flange approach is s·u_axial − this.
     pub half_play: f64,
+    /// The inner and outer flange point contacts (the dynamic model's film and pressure).
+    pub contacts: (PointContact, PointContact),
 }
 
 /// A checked cylindrical roller bearing with its derived geometry. SI units throughout.
@@ -434,6 +436,7 @@ impl RollerGeometry {
             k_outer: co.stiffness,
             k_series: series_stiffness(ci.stiffness, co.stiffness),
             half_play: 0.5 * half_play,
+            contacts: (ci, co),
         }))
     }
 

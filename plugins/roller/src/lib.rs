@@ -7,7 +7,9 @@
 //! - [`solve`]: the operating point (loads or displacements per ring DOF, speed) by Newton;
 //! - [`spring_element`]: the model as the force element `roller_bearing_spring`;
 //! - [`component`]: the scene component `cylindrical_roller_bearing`;
-//! - [`output`]: the quasi-static JSON and table of `raceway quasistatic`.
+//! - [`output`]: the quasi-static JSON and table of `raceway quasistatic`;
+//! - [`dynamics`]: the dynamic bearing (every roller and the cage as 6-DOF bodies, sliced
+//!   roller–race contacts with traction and film, end–flange, pocket and drag elements).
 //!
 //! What it shares rather than copies: the lubricant table, line-contact film and slice laws
 //! (`raceway_tribology`), the ring load/displacement tables, `RingDof`/`Operating`, the thrust
@@ -16,6 +18,7 @@
 #![warn(missing_docs)]
 
 pub mod component;
+pub mod dynamics;
 pub mod geometry;
 pub mod model;
 pub mod output;

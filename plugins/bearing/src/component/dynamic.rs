@@ -7,7 +7,7 @@ use crate::broad_phase::BroadPhase;
 use crate::dynamics::land::CageLandContact;
 use crate::dynamics::pocket::BallPocketContact;
 use crate::dynamics::race::{BallRaceContact, Race};
-use crate::dynamics::{BoundBodies, DynamicsSpec, PreparedDynamics, RingFrame};
+use crate::dynamics::{BoundBodies, DynamicsSpec, PreparedDynamics, RingFrame, RingInertia};
 use crate::quasistatic::{Operating, RingDof};
 use raceway_core::body::RigidBody;
 use raceway_core::math::{Mat3, Quat, Vec3};
@@ -23,23 +23,7 @@ impl BallBearingComponent {
         node_name: &str,
         dy: &DynamicsSpec,
     ) -> Result<(BodyRef, BodyRef), BuildError> {
-        let host = b
-            .structure()
-            .find(node_name)
-            .ok_or_else(|| BuildError::at("node", format!("no node named `{node_name}`")))?;
-        let ring_name = format!("{}_inner_ring", self.name);
-        let (m, ip, id) = dy.inner_ring.map_or((0.0, 0.0, 0.0), |r| {
-            (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value())
-        });
-        let ring = b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
-            e.path = if e.path.is_empty() {
-                "dynamics.inner_ring".into()
-            } else {
-                format!("dynamics.inner_ring.{}", e.path)
-            };
-            e
-        })?;
-        Ok((host, ring))
+        add_inner_ring(b, &self.name, node_name, dy.inner_ring)
     }
 
     /// Expand into the dynamic bearing: inner ring on the node, balls and cage as bodies started
@@ -58,66 +42,10 @@ impl BallBearingComponent {
                 "a dynamic bearing needs a `cage` table (inner_diameter, outer_diameter, width, guide_clearance, pocket_clearance)",
             ));
         }
-        let host = b.structure().find(node_name).ok_or_else(|| {
-            let hint = match b.structure().node_names_hint(12) {
-                None => "no shaft is defined before this bearing: list the shaft first".to_string(),
-                Some(nodes) => format!("nodes defined so far are {nodes}"),
-            };
-            BuildError::at("node", format!("no node named `{node_name}`: {hint}"))
-        })?;
-        let BodyRef::Node { flex, node } = host else {
-            return Err(BuildError::at(
-                "node",
-                "a ball bearing sits on a flexible-body node, written `body.node`",
-            ));
-        };
-        let Some(speed) = b.structure().speed_of(host) else {
-            return Err(BuildError::at(
-                "node",
-                format!("the inner ring spins with its node: give the body of `{node_name}` a `speed`"),
-            ));
-        };
-        let w0 = b.structure().speeds[speed].at(0.0).speed;
-        let op_speed = self.quasistatic.speed.map_or(w0, |s| s.value());
         let outer_ring = self.outer_ring().map_err(super::build_error)?.unwrap_or_else(|| "ground".into());
-        let node_position = b.structure().flex[flex].nodes[node].position;
-        let (outer_ref, mut centre) = match b.structure().find(&outer_ring) {
-            Some(BodyRef::Ground) => (BodyRef::Ground, node_position),
-            Some(BodyRef::Rigid(i)) => (BodyRef::Rigid(i), b.structure().rigid[i].position),
-            _ => {
-                return Err(BuildError::at(
-                    "dynamics.outer_ring",
-                    format!("`{outer_ring}` is not `ground` or a rigid body defined before this bearing"),
-                ));
-            }
-        };
-        // A pose hint for a rigid outer ring (a sleeve at its static equilibrium): the balls sit
-        // in the ring where it starts, for the inner ring's displacement relative to it (the
-        // ring's small tilt is taken off the inner ring's; the balls are not turned with it).
-        let outer_hint = match outer_ref {
-            BodyRef::Rigid(i) => b.rigid_hint(i).map(|(p, q)| {
-                let body = &b.structure().rigid[i];
-                (p - body.position, (q * body.orientation.inverse()).scaled_axis())
-            }),
-            _ => None,
-        };
-        if let Some((du, _)) = outer_hint {
-            centre += du;
-        }
-        // With a displacement hint for the node (a run from the static equilibrium) the balls
-        // are placed for that ring displacement; otherwise at the `quasistatic` operating point.
-        let hint = b.flex_hint(flex).map(|q| {
-            let o = node * 5;
-            let mut r = [q[o], q[o + 1], q[o + 2], q[o + 3], q[o + 4]];
-            if let Some((du, phi)) = outer_hint {
-                for k in 0..3 {
-                    r[k] -= du[k];
-                }
-                r[3] -= phi.y;
-                r[4] -= phi.z;
-            }
-            r
-        });
+        let mount = RingMount::new(b, node_name, &outer_ring, "a ball bearing")?;
+        let (w0, node_position, centre, hint) = (mount.speed, mount.node_position, mount.centre, mount.hint);
+        let op_speed = self.quasistatic.speed.map_or(w0, |s| s.value());
         let op = match hint {
             Some(q) => Operating { speed: op_speed, dofs: q.map(RingDof::Displacement) },
             None => self.operating(op_speed).map_err(super::build_error)?,
@@ -131,7 +59,7 @@ impl BallBearingComponent {
         })?;
         let (_, inner_ring) = self.add_inner_ring(b, node_name, dy)?;
         if dy.initial.place_ring && hint.is_none() {
-            b.set_node_displacement(flex, node, &sol.ring_displacement);
+            b.set_node_displacement(mount.flex, mount.node, &sol.ring_displacement);
         }
         // Balls at the Jones–Harris positions: outer groove centre (−s l_o sin α0, d_m/2 − l_o cos α0)
         // in the ball's load plane, plus (s X1, X2).
@@ -175,7 +103,7 @@ impl BallBearingComponent {
             balls,
             cage,
             inner: RingFrame { body: inner_ring, centre: node_position },
-            outer: RingFrame { body: outer_ref, centre: node_position },
+            outer: RingFrame { body: mount.outer, centre: node_position },
         };
         // the four elements share the one prepared bearing (`Arc`) and are bound already
         let n = &self.name;
@@ -191,4 +119,117 @@ impl BallBearingComponent {
         b.add_element(Box::new(land));
         Ok(())
     }
+}
+
+/// Where a rolling-element bearing's rings are, shared by every dynamic bearing plugin (the ball
+/// bearing here, the roller bearing in raceway-roller): the inner ring's host node and its
+/// prescribed speed, the outer ring (`ground`, centred on the node's undeformed position, or a
+/// rigid body defined before the bearing) and the displacement hint of a static start.
+#[derive(Clone, Copy, Debug)]
+pub struct RingMount {
+    /// The host node of the inner ring.
+    pub host: BodyRef,
+    /// Its flexible body and node index.
+    pub flex: usize,
+    /// Node index in `flex`.
+    pub node: usize,
+    /// The node's spin speed at t = 0 (rad/s).
+    pub speed: f64,
+    /// The node's undeformed position (the ring frames' centre).
+    pub node_position: Vec3,
+    /// The outer ring: ground or a rigid body.
+    pub outer: BodyRef,
+    /// Where the rolling elements are placed: the outer ring's centre (its pose hint included).
+    pub centre: Vec3,
+    /// The inner ring's displacement relative to the outer ring from the model's hints (a run
+    /// from the static equilibrium), if any.
+    pub hint: Option<[f64; 5]>,
+}
+
+impl RingMount {
+    /// Resolve the rings of a bearing on `node_name` with its outer ring `outer_ring`; `what`
+    /// names the bearing type in the errors ("a ball bearing").
+    pub fn new(b: &ModelBuilder, node_name: &str, outer_ring: &str, what: &str) -> Result<Self, BuildError> {
+        let host = b.structure().find(node_name).ok_or_else(|| {
+            let hint = match b.structure().node_names_hint(12) {
+                None => "no shaft is defined before this bearing: list the shaft first".to_string(),
+                Some(nodes) => format!("nodes defined so far are {nodes}"),
+            };
+            BuildError::at("node", format!("no node named `{node_name}`: {hint}"))
+        })?;
+        let BodyRef::Node { flex, node } = host else {
+            return Err(BuildError::at("node", format!("{what} sits on a flexible-body node, written `body.node`")));
+        };
+        let Some(speed) = b.structure().speed_of(host) else {
+            return Err(BuildError::at(
+                "node",
+                format!("the inner ring spins with its node: give the body of `{node_name}` a `speed`"),
+            ));
+        };
+        let w0 = b.structure().speeds[speed].at(0.0).speed;
+        let node_position = b.structure().flex[flex].nodes[node].position;
+        let (outer, mut centre) = match b.structure().find(outer_ring) {
+            Some(BodyRef::Ground) => (BodyRef::Ground, node_position),
+            Some(BodyRef::Rigid(i)) => (BodyRef::Rigid(i), b.structure().rigid[i].position),
+            _ => {
+                return Err(BuildError::at(
+                    "dynamics.outer_ring",
+                    format!("`{outer_ring}` is not `ground` or a rigid body defined before this bearing"),
+                ));
+            }
+        };
+        // A pose hint for a rigid outer ring (a sleeve at its static equilibrium): the elements
+        // sit in the ring where it starts, for the inner ring's displacement relative to it (the
+        // ring's small tilt is taken off the inner ring's; the elements are not turned with it).
+        let outer_hint = match outer {
+            BodyRef::Rigid(i) => b.rigid_hint(i).map(|(p, q)| {
+                let body = &b.structure().rigid[i];
+                (p - body.position, (q * body.orientation.inverse()).scaled_axis())
+            }),
+            _ => None,
+        };
+        if let Some((du, _)) = outer_hint {
+            centre += du;
+        }
+        // With a displacement hint for the node (a run from the static equilibrium) the
+        // elements are placed for that ring displacement.
+        let hint = b.flex_hint(flex).map(|q| {
+            let o = node * 5;
+            let mut r = [q[o], q[o + 1], q[o + 2], q[o + 3], q[o + 4]];
+            if let Some((du, phi)) = outer_hint {
+                for k in 0..3 {
+                    r[k] -= du[k];
+                }
+                r[3] -= phi.y;
+                r[4] -= phi.z;
+            }
+            r
+        });
+        Ok(RingMount { host, flex, node, speed: w0, node_position, outer, centre, hint })
+    }
+}
+
+/// The inner ring of bearing `name` as an attached body on the node `node_name` (its inertia
+/// `inertia`, none: the node carries it): returns the node and the ring. Shared by the dynamic
+/// ball and roller bearings.
+pub fn add_inner_ring(
+    b: &mut ModelBuilder,
+    name: &str,
+    node_name: &str,
+    inertia: Option<RingInertia>,
+) -> Result<(BodyRef, BodyRef), BuildError> {
+    let host =
+        b.structure().find(node_name).ok_or_else(|| BuildError::at("node", format!("no node named `{node_name}`")))?;
+    let ring_name = format!("{name}_inner_ring");
+    let (m, ip, id) =
+        inertia.map_or((0.0, 0.0, 0.0), |r| (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value()));
+    let ring = b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
+        e.path = if e.path.is_empty() {
+            "dynamics.inner_ring".into()
+        } else {
+            format!("dynamics.inner_ring.{}", e.path)
+        };
+        e
+    })?;
+    Ok((host, ring))
 }

@@ -29,6 +29,7 @@ mod set;
 
 pub use crate::spring_element::{BallBearingSpring, SpringOptions};
 pub use crate::thrust::ThrustDirection;
+pub use dynamic::{RingMount, add_inner_ring};
 pub use operating::{QuasiStaticSpec, RingDisplacement, RingLoad, ring_operating};
 pub use outputs::QuasiStaticOutputs;
 pub use report::{pass_frequencies, ring_displacement_line};

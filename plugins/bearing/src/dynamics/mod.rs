@@ -63,7 +63,9 @@ fn default_land_strips() -> usize {
 fn default_damping_ratio() -> f64 {
     0.05
 }
-fn default_traction() -> Arc<dyn TractionLaw> {
+/// The default traction law of the dynamic rolling-element bearings: ADORE with the notes' §4.2
+/// coefficients (shared by the ball and roller plugins).
+pub fn default_traction() -> Arc<dyn TractionLaw> {
     Arc::new(Adore::new(AdoreParams::default()).expect("default ADORE parameters are valid"))
 }
 fn default_film() -> Arc<dyn FilmThickness> {
@@ -299,12 +301,15 @@ pub(crate) fn checked_cage(
 
 /// A ring's frame: the body it is, and for the ground the bearing centre.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct RingFrame {
+pub struct RingFrame {
+    /// The ring's body.
     pub body: BodyRef,
+    /// The bearing centre when the ring is the ground.
     pub centre: Vec3,
 }
 
 impl RingFrame {
+    /// The ring's kinematics (the ground's at the bearing centre).
     #[inline]
     pub fn kinematics(&self, ctx: &Context) -> Kinematics {
         match self.body {
@@ -435,7 +440,7 @@ pub(crate) fn strip_weights(n: usize) -> (Vec<f64>, Vec<f64>) {
 
 /// Regularised direction of a sliding velocity: v/max(|v|, v_reg).
 #[inline]
-pub(crate) fn regularised(v: &Vec3, v_reg: f64) -> Vec3 {
+pub fn regularised(v: &Vec3, v_reg: f64) -> Vec3 {
     let n = v.norm().max(v_reg);
     if n > 0.0 && n.is_finite() { v / n } else { Vec3::zeros() }
 }

@@ -14,12 +14,18 @@
 //!
 //! For every build purpose the component adds the spring element
 //! [`crate::spring_element::RollerBearingSpring`] on its node: the quasi-static model is the
-//! bearing's force law in time runs and in the linear analyses (there is no dynamic roller
-//! bearing yet). The `quasistatic` table is the operating point of `raceway quasistatic` (loads
+//! bearing's force law in time runs and in the linear analyses (in time runs only without a
+//! `dynamics` table). The `quasistatic` table is the operating point of `raceway quasistatic` (loads
 //! and/or displacements as for the ball bearing, [`raceway_bearing::component::RingLoad`] and
 //! [`raceway_bearing::component::RingDisplacement`], a speed, the centrifugal force on or off).
-//! `film` is the line-contact EHL law of the reported film (default Dowson–Higginson, 1968 form).
+//! `film` is the line-contact EHL law of the reported film and of the dynamic model's raceways
+//! (default Dowson–Higginson, 1968 form). With a `dynamics` table a simulation builds the dynamic
+//! bearing ([`crate::dynamics`]); the analyses (`static`, `modal`, `campbell`, `unbalance`) keep
+//! the spring, the bearing's quasi-static stiffness at its operating point.
 
+mod dynamic;
+
+use crate::dynamics::{PreparedRollerDynamics, RollerDynamicsSpec};
 use crate::geometry::{CageSpec, Design, RollerGeometry, RollerGeometrySpec};
 use crate::model::RollerModel;
 use crate::solve::{RollerSolution, SolveError};
@@ -29,7 +35,7 @@ use raceway_bearing::component::{RingDisplacement, RingLoad, pass_frequencies, r
 use raceway_bearing::geometry::GeometryError;
 use raceway_bearing::quasistatic::Operating;
 use raceway_core::fem::material::MaterialSpec;
-use raceway_core::model::{BuildError, Component, ModelBuilder, OperatingReport, OperatingRequest};
+use raceway_core::model::{BuildError, BuildPurpose, Component, ModelBuilder, OperatingReport, OperatingRequest};
 use raceway_core::units::AngularVelocity;
 use raceway_tribology::line_ehl::{DowsonHigginson, LineFilm, LineFilmInput, LineFilmThickness};
 use raceway_tribology::lubricant::LubricantSpec;
@@ -107,6 +113,10 @@ pub struct RollerBearingComponent {
     /// Quasi-static operating point.
     #[serde(default)]
     pub quasistatic: RollerQuasiStaticSpec,
+    /// Present: a simulation builds the dynamic bearing (every roller and the cage as bodies,
+    /// [`crate::dynamics`]); the analyses keep the quasi-static spring.
+    #[serde(default)]
+    pub dynamics: Option<RollerDynamicsSpec>,
 }
 
 fn build_error(e: GeometryError) -> BuildError {
@@ -142,6 +152,13 @@ impl RollerBearingComponent {
         let model = self.model().map_err(RollerError::Scene)?;
         let op = self.operating(speed).map_err(RollerError::Scene)?;
         model.solve(&op).map_err(RollerError::Solve)
+    }
+
+    /// A copy of the component's film law (none: the default), for the dynamic model.
+    pub fn film_law(&self) -> Option<Box<dyn LineFilmThickness>> {
+        let f = self.film.as_ref()?;
+        let v = serde_json::to_value(f).expect("a film law serialises");
+        Some(serde_json::from_value(v).expect("a serialised film law reads back"))
     }
 
     /// Inner-contact film of a roller carrying `load` (N) at shaft speed `speed`, with the
@@ -187,6 +204,10 @@ impl Component for RollerBearingComponent {
         let model = self.model().map_err(build_error)?;
         self.operating(0.0).map_err(build_error)?;
         let Some(node) = &self.node else { return Ok(()) };
+        if let (Some(dy), BuildPurpose::Simulation) = (&self.dynamics, b.purpose()) {
+            let prepared = PreparedRollerDynamics::new(model.geometry, dy, self.film_law(), self.geometry.roller_end);
+            return self.build_dynamic(b, node, Arc::new(prepared));
+        }
         let spring = RollerBearingSpring::new(self.name.clone(), node, self.spring, Arc::new(model), b)?;
         b.add_element(Box::new(spring));
         Ok(())

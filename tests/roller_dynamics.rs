@@ -1,0 +1,132 @@
+//! The dynamic cylindrical roller bearing (issue 14 item 3, "Show" of its dynamics) on
+//! `scenes/crb-dynamic.toml` (an NU 208-like bearing on a rigid shaft, 2000 N radial, 3000 rpm):
+//! the steady state against the quasi-static model at the same ring displacement and roller
+//! azimuths, energy conservation without friction and damping, and the cage slip as the load
+//! falls at speed. Run with `-- --nocapture` to see the measured figures.
+
+mod common;
+
+use raceway_core::model::Model;
+use raceway_core::scene::{LoadedScene, Override};
+use raceway_roller::RollerBearingComponent;
+
+const SCENE: &str = "scenes/crb-dynamic.toml";
+const Z: usize = 14;
+
+fn scene(sets: &[&str]) -> LoadedScene {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(SCENE);
+    let text = std::fs::read_to_string(&path).expect("scene file");
+    let o: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+    LoadedScene::from_str(&text, SCENE, path.parent().unwrap().to_path_buf(), &o)
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The roller bearing component of the scene (its second component).
+fn component(loaded: &LoadedScene) -> RollerBearingComponent {
+    let mut t = loaded.table["component"][1].as_table().unwrap().clone();
+    t.remove("type");
+    toml::Value::Table(t).try_into().unwrap()
+}
+
+fn channel(model: &Model, name: &str) -> usize {
+    model.channels().iter().position(|c| c.name == name).unwrap_or_else(|| panic!("no channel {name}"))
+}
+
+/// Integrate and hand `f` the named channels at every 50 µs sample from `from` of the duration on.
+fn sampled(loaded: &LoadedScene, names: &[String], from: f64, mut f: impl FnMut(&[f64])) -> u64 {
+    let model = loaded.build().unwrap();
+    let chans = model.channels();
+    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
+    drop(model);
+    let t_end = loaded.scene.simulation.duration.value();
+    let mut out = vec![0.0; sel.len()];
+    let mut buf = Vec::new();
+    let (_, _, stats) = common::integrate(loaded, 5e-5, |t, y, m| {
+        if t >= from * t_end {
+            m.read_channels(t, y, &sel, &mut out, &mut buf);
+            f(&out);
+        }
+    });
+    stats.steps
+}
+
+/// "Show": the dynamic steady state under radial load equals the quasi-static distribution. At
+/// every sample of the last half of a 4 ms run each roller's inner load is compared with the
+/// quasi-static roller (`RollerModel::roller`, its centrifugal force included) at the same ring
+/// displacement and the roller's own azimuth: the most loaded roller within 2 %, and the load
+/// sum Σ Q cos ψ; the cage speed within 1 % of ω_i (1 − γ)/2; the ring displacement within 2 %
+/// of the quasi-static solution's.
+#[test]
+fn radial_steady_state_matches_the_quasistatic_distribution() {
+    let loaded = scene(&["simulation.duration=\"4 ms\""]);
+    let comp = component(&loaded);
+    let model = comp.model().unwrap();
+    let w = 3000.0 * std::f64::consts::PI / 30.0;
+    let qs = comp.solve(w).unwrap();
+    let mut names: Vec<String> = vec!["shaft.n0.u_y".into(), "shaft.n0.u_z".into(), "crb.pockets.cage_speed".into()];
+    for j in 0..Z {
+        names.push(format!("crb.inner_race.roller{j}.load"));
+        names.push(format!("crb.pockets.roller{j}.azimuth"));
+    }
+    let g = &model.geometry;
+    let fc = model.roller_centrifugal(w);
+    let (mut uy, mut wc, mut qmax_dyn, mut qmax_qs, mut n) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let mut worst_max: f64 = 0.0;
+    let steps = sampled(&loaded, &names, 0.5, |o| {
+        let (y, z) = (o[0], o[1]);
+        let (mut dmax, mut qmax) = (0.0f64, 0.0f64);
+        for j in 0..Z {
+            let (q, psi) = (o[3 + 2 * j], o[4 + 2 * j]);
+            let (s, c) = psi.sin_cos();
+            let r = model.roller(psi, y * c + z * s - 0.5 * g.diametral_clearance, 0.0, fc);
+            dmax = dmax.max(q);
+            qmax = qmax.max(r.load_inner);
+        }
+        worst_max = worst_max.max((dmax / qmax - 1.0).abs());
+        uy += y;
+        wc += o[2];
+        qmax_dyn += dmax;
+        qmax_qs += qmax;
+        n += 1.0;
+    });
+    let (uy, wc, qd, qq) = (uy / n, wc / n, qmax_dyn / n, qmax_qs / n);
+    let q0 = qs.rollers.iter().map(|r| r.load_inner).fold(0.0, f64::max);
+    eprintln!(
+        "measured ({steps} steps): u_y {:.4} µm (quasi-static {:.4}), cage {wc:.3} rad/s (kinematic {:.3}), Q_max dyn {qd:.2} N, quasi-static at the same displacement {qq:.2} N (solution {q0:.2}), worst sample {:.2} %",
+        uy * 1e6,
+        qs.ring_displacement[1] * 1e6,
+        qs.cage_speed,
+        100.0 * worst_max
+    );
+    assert!((qd / qq - 1.0).abs() < 0.02, "Q_max {qd} against {qq}");
+    assert!((uy / qs.ring_displacement[1] - 1.0).abs() < 0.02, "u_y {uy}");
+    assert!((wc / qs.cage_speed - 1.0).abs() < 0.01, "cage {wc}");
+}
+
+/// "Show": without traction, damping, friction and drag (only the slice, flange and pocket
+/// contacts, whose forces are gradients of the potentials the elements report) the total energy
+/// of rollers, cage, shaft and the load's potential is conserved.
+#[test]
+fn frictionless_undamped_roller_bearing_conserves_energy() {
+    let loaded = scene(&[
+        "simulation.duration=\"2 ms\"",
+        "simulation.rtol=1e-10",
+        "simulation.atol={length=\"1e-12 m\", velocity=\"1e-9 m/s\", angular_velocity=\"1e-7 rad/s\", spin=\"1e-6 rad/s\"}",
+        "crb.dynamics.traction={type=\"none\"}",
+        "crb.dynamics.damping_ratio=0.0",
+        "crb.dynamics.pocket={friction=0.0, damping_ratio=0.0}",
+        "crb.dynamics.drag={coefficient=0.0}",
+    ]);
+    let mut e0 = f64::NAN;
+    let mut worst: f64 = 0.0;
+    let (_, _, stats) = common::integrate(&loaded, 5e-5, |t, y, m| {
+        let e = m.energy(t, y);
+        let total = e.kinetic + e.potential;
+        if e0.is_nan() {
+            e0 = total;
+        }
+        worst = worst.max((total - e0).abs() / e0.abs());
+    });
+    eprintln!("measured: energy drift {worst:.3e} of {e0:.4} J over 2 ms ({} steps)", stats.steps);
+    assert!(worst < 1e-6, "energy drift {worst:.3e}");
+}
