@@ -32,7 +32,9 @@ fn roller(c: &mut Criterion) {
     let jh = b.jones_harris().unwrap();
     let op = b.operating(10000.0 * std::f64::consts::PI / 30.0).unwrap();
     let mut g = c.benchmark_group("roller");
-    g.bench_function("quasistatic_solve/ball_jones_harris_baseline", |bch| bch.iter(|| black_box(jh.solve(&op).unwrap())));
+    g.bench_function("quasistatic_solve/ball_jones_harris_baseline", |bch| {
+        bch.iter(|| black_box(jh.solve(&op).unwrap()))
+    });
     g.bench_function("quasistatic_solve/roller_14x10", |bch| bch.iter(|| black_box(comp.solve(w).unwrap())));
     for (name, scene) in [("rhs/ball_dynamic_baseline", &ball), ("rhs/roller_dynamic_14x2x10", &crb)] {
         let mut model = scene.build().unwrap();

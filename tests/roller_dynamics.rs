@@ -5,6 +5,8 @@
 //! falls at speed. Run with `-- --nocapture` to see the measured figures.
 
 mod common;
+#[path = "support/roller_skid.rs"]
+mod roller_skid;
 
 use raceway_core::model::Model;
 use raceway_core::scene::{LoadedScene, Override};
@@ -63,7 +65,8 @@ fn radial_steady_state_matches_the_quasistatic_distribution() {
     let model = comp.model().unwrap();
     let w = 3000.0 * std::f64::consts::PI / 30.0;
     let qs = comp.solve(w).unwrap();
-    let mut names: Vec<String> = vec!["shaft.n0.u_y".into(), "shaft.n0.u_z".into(), "crb.pockets.cage_speed".into()];
+    let mut names: Vec<String> =
+        vec!["shaft.n0.u_y".into(), "shaft.n0.u_z".into(), "crb.pockets.cage_speed".into()];
     for j in 0..Z {
         names.push(format!("crb.inner_race.roller{j}.load"));
         names.push(format!("crb.pockets.roller{j}.azimuth"));
@@ -129,4 +132,23 @@ fn frictionless_undamped_roller_bearing_conserves_energy() {
     });
     eprintln!("measured: energy drift {worst:.3e} of {e0:.4} J over 2 ms ({} steps)", stats.steps);
     assert!(worst < 1e-6, "energy drift {worst:.3e}");
+}
+
+/// "Show": the cage slips more behind its kinematic speed as the radial load falls at speed (the
+/// classic skidding trend; `cargo run --example roller_skidding` draws the whole curve). At
+/// 10000 rpm, 4 ms runs: 2000 N against 50 N, with this model's values as regressions. The
+/// magnitude is far below the skidding of published high-speed tests (VALIDATION.md says so).
+#[test]
+fn cage_slip_rises_as_the_radial_load_falls_at_speed() {
+    let heavy = roller_skid::cage_slip(2000.0, 4.0);
+    let light = roller_skid::cage_slip(50.0, 4.0);
+    eprintln!(
+        "measured at {} rpm: cage slip {:.4} % at 2000 N, {:.4} % at 50 N",
+        roller_skid::RPM,
+        100.0 * heavy,
+        100.0 * light
+    );
+    assert!(light > heavy + 5e-4, "slip {light} at 50 N against {heavy} at 2000 N");
+    // regression (this model, 2026-12-17)
+    assert!((heavy - 1.691e-3).abs() < 5e-6 && (light - 2.326e-3).abs() < 5e-6, "{heavy} {light}");
 }

@@ -158,7 +158,10 @@ impl RingMount {
             BuildError::at("node", format!("no node named `{node_name}`: {hint}"))
         })?;
         let BodyRef::Node { flex, node } = host else {
-            return Err(BuildError::at("node", format!("{what} sits on a flexible-body node, written `body.node`")));
+            return Err(BuildError::at(
+                "node",
+                format!("{what} sits on a flexible-body node, written `body.node`"),
+            ));
         };
         let Some(speed) = b.structure().speed_of(host) else {
             return Err(BuildError::at(
@@ -218,11 +221,13 @@ pub fn add_inner_ring(
     node_name: &str,
     inertia: Option<RingInertia>,
 ) -> Result<(BodyRef, BodyRef), BuildError> {
-    let host =
-        b.structure().find(node_name).ok_or_else(|| BuildError::at("node", format!("no node named `{node_name}`")))?;
+    let host = b
+        .structure()
+        .find(node_name)
+        .ok_or_else(|| BuildError::at("node", format!("no node named `{node_name}`")))?;
     let ring_name = format!("{name}_inner_ring");
-    let (m, ip, id) =
-        inertia.map_or((0.0, 0.0, 0.0), |r| (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value()));
+    let (m, ip, id) = inertia
+        .map_or((0.0, 0.0, 0.0), |r| (r.mass.value(), r.polar_inertia.value(), r.diametral_inertia.value()));
     let ring = b.add_attached(&ring_name, host, m, ip, id, None).map_err(|mut e| {
         e.path = if e.path.is_empty() {
             "dynamics.inner_ring".into()

@@ -70,8 +70,12 @@ impl RollerBearingComponent {
             let (sp, cp) = r.azimuth.sin_cos();
             let er = Vec3::new(0.0, cp, sp);
             let rho = ro - half_d + r.shift;
-            let mut body = RigidBody::new(format!("{}_roller{j}", self.name), g.roller_mass, Mat3::from_diagonal(&Vec3::new(ia, it, it)))
-                .map_err(|e| BuildError::at("roller_material", e))?;
+            let mut body = RigidBody::new(
+                format!("{}_roller{j}", self.name),
+                g.roller_mass,
+                Mat3::from_diagonal(&Vec3::new(ia, it, it)),
+            )
+            .map_err(|e| BuildError::at("roller_material", e))?;
             let axis = (Vec3::x() + er * r.tilt).normalize();
             body.orientation = Quat::rotation_between(&Vec3::x(), &axis).unwrap_or_else(Quat::identity);
             body.position = mount.centre + er * rho;
@@ -80,13 +84,16 @@ impl RollerBearingComponent {
             let omega = Vec3::x() * wc + axis * (-wc * rho / half_d - wc * axis.x);
             body.angular_velocity = body.orientation.inverse_transform_vector(&omega);
             body.spinning = true;
-            let BodyRef::Rigid(i) = b.add_rigid(body)? else { unreachable!("add_rigid returns a rigid body") };
+            let BodyRef::Rigid(i) = b.add_rigid(body)? else {
+                unreachable!("add_rigid returns a rigid body")
+            };
             rollers.push(i);
         }
         let ci = &dy.cage.inertia;
         let (mc, ipc, idc) = (ci.mass.value(), ci.polar_inertia.value(), ci.diametral_inertia.value());
-        let mut cage = RigidBody::new(format!("{}_cage", self.name), mc, Mat3::from_diagonal(&Vec3::new(ipc, idc, idc)))
-            .map_err(|e| BuildError::at("dynamics.cage", e))?;
+        let mut cage =
+            RigidBody::new(format!("{}_cage", self.name), mc, Mat3::from_diagonal(&Vec3::new(ipc, idc, idc)))
+                .map_err(|e| BuildError::at("dynamics.cage", e))?;
         cage.position = mount.centre;
         let phase = sol.rollers.first().map_or(0.0, |r| r.azimuth);
         cage.orientation = Quat::from_axis_angle(&Vec3::x_axis(), phase);
@@ -116,12 +123,32 @@ impl RollerBearingComponent {
         );
         let n = &self.name;
         let p = &prepared;
-        b.add_element(Box::new(RollerRaceContact::new(format!("{n}.inner_race"), Race::Inner, p.clone(), bodies.clone())?));
-        b.add_element(Box::new(RollerRaceContact::new(format!("{n}.outer_race"), Race::Outer, p.clone(), bodies.clone())?));
-        if let Some(f) = RollerFlangeContact::new(format!("{n}.flange"), p.clone(), bodies.clone(), self.thrust_direction.sense())? {
+        b.add_element(Box::new(RollerRaceContact::new(
+            format!("{n}.inner_race"),
+            Race::Inner,
+            p.clone(),
+            bodies.clone(),
+        )?));
+        b.add_element(Box::new(RollerRaceContact::new(
+            format!("{n}.outer_race"),
+            Race::Outer,
+            p.clone(),
+            bodies.clone(),
+        )?));
+        if let Some(f) = RollerFlangeContact::new(
+            format!("{n}.flange"),
+            p.clone(),
+            bodies.clone(),
+            self.thrust_direction.sense(),
+        )? {
             b.add_element(Box::new(f));
         }
-        b.add_element(Box::new(RollerPocketContact::new(format!("{n}.pockets"), p.clone(), bodies.clone(), e_cage)?));
+        b.add_element(Box::new(RollerPocketContact::new(
+            format!("{n}.pockets"),
+            p.clone(),
+            bodies.clone(),
+            e_cage,
+        )?));
         b.add_element(Box::new(RollerDrag::new(format!("{n}.drag"), p.clone(), bodies)?));
         Ok(())
     }

@@ -35,7 +35,9 @@ use raceway_bearing::component::{RingDisplacement, RingLoad, pass_frequencies, r
 use raceway_bearing::geometry::GeometryError;
 use raceway_bearing::quasistatic::Operating;
 use raceway_core::fem::material::MaterialSpec;
-use raceway_core::model::{BuildError, BuildPurpose, Component, ModelBuilder, OperatingReport, OperatingRequest};
+use raceway_core::model::{
+    BuildError, BuildPurpose, Component, ModelBuilder, OperatingReport, OperatingRequest,
+};
 use raceway_core::units::AngularVelocity;
 use raceway_tribology::line_ehl::{DowsonHigginson, LineFilm, LineFilmInput, LineFilmThickness};
 use raceway_tribology::lubricant::LubricantSpec;
@@ -205,7 +207,8 @@ impl Component for RollerBearingComponent {
         self.operating(0.0).map_err(build_error)?;
         let Some(node) = &self.node else { return Ok(()) };
         if let (Some(dy), BuildPurpose::Simulation) = (&self.dynamics, b.purpose()) {
-            let prepared = PreparedRollerDynamics::new(model.geometry, dy, self.film_law(), self.geometry.roller_end);
+            let prepared =
+                PreparedRollerDynamics::new(model.geometry, dy, self.film_law(), self.geometry.roller_end);
             return self.build_dynamic(b, node, Arc::new(prepared));
         }
         let spring = RollerBearingSpring::new(self.name.clone(), node, self.spring, Arc::new(model), b)?;

@@ -28,11 +28,20 @@ pub struct RollerDrag {
     last: [f64; 2],
 }
 
-raceway_bearing::component_made_serde!(RollerDrag, "roller_drag", "cylindrical_roller_bearing", "with a `dynamics` table");
+raceway_bearing::component_made_serde!(
+    RollerDrag,
+    "roller_drag",
+    "cylindrical_roller_bearing",
+    "with a `dynamics` table"
+);
 
 impl RollerDrag {
     /// The drag of `bearing`'s rollers.
-    pub(crate) fn new(name: String, bearing: Arc<PreparedRollerDynamics>, bodies: RollerBodies) -> Result<Self, BuildError> {
+    pub(crate) fn new(
+        name: String,
+        bearing: Arc<PreparedRollerDynamics>,
+        bodies: RollerBodies,
+    ) -> Result<Self, BuildError> {
         let d = bearing.spec.drag;
         if !(0.0..=1.0).contains(&d.oil_fraction) {
             return Err(BuildError::at("dynamics.drag.oil_fraction", "must lie in [0, 1]"));

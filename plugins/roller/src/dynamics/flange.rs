@@ -170,7 +170,8 @@ impl ForceElement for RollerFlangeContact {
                 let o = ring.position;
                 let axis = ring.orientation * Vec3::x();
                 let root = ec.delta.sqrt();
-                let rate = (roller.point_velocity(&ec.centre) - ring.point_velocity(&ec.centre)).dot(&ec.normal);
+                let rate =
+                    (roller.point_velocity(&ec.centre) - ring.point_velocity(&ec.centre)).dot(&ec.normal);
                 let damping = 2.0 * dy.damping_ratio * (1.5 * f.stiffness * root * g.roller_mass).sqrt();
                 let q = (f.stiffness * ec.delta * root + damping * rate).max(0.0);
                 if q <= 0.0 {
@@ -183,7 +184,11 @@ impl ForceElement for RollerFlangeContact {
                 // entrainment relative to the contact point orbiting with the roller
                 let rel = c - o;
                 let rho2 = (rel - axis * rel.dot(&axis)).norm_squared();
-                let orbit = if rho2 > 0.0 { rel.cross(&(roller.velocity - ring.velocity)).dot(&axis) / rho2 } else { 0.0 };
+                let orbit = if rho2 > 0.0 {
+                    rel.cross(&(roller.velocity - ring.velocity)).dot(&axis) / rho2
+                } else {
+                    0.0
+                };
                 let v_cp = ring.velocity + (axis * orbit).cross(&(p - o));
                 let ur = (roller.point_velocity(&p) - v_cp).dot(&e1);
                 let uf = (ring.point_velocity(&p) - v_cp).dot(&e1);

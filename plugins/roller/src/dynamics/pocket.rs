@@ -105,7 +105,13 @@ impl RollerPocketContact {
     /// Penetration of the axis point at `x` of roller `j` into its pocket wall: (δ, wall
     /// direction in the cage frame's inertial axes, the point).
     #[inline]
-    fn wall(&self, j: usize, roller: &raceway_core::model::Kinematics, cage: &raceway_core::model::Kinematics, x: f64) -> (f64, Vec3, Vec3) {
+    fn wall(
+        &self,
+        j: usize,
+        roller: &raceway_core::model::Kinematics,
+        cage: &raceway_core::model::Kinematics,
+        x: f64,
+    ) -> (f64, Vec3, Vec3) {
         let rq = cage.orientation;
         let p = roller.position + roller.orientation * Vec3::x() * x;
         let local = rq.inverse_transform_vector(&(p - cage.position)) - self.centres[j];
@@ -158,14 +164,23 @@ impl ForceElement for RollerPocketContact {
                 let friction = -regularised(&slide_t, v_reg) * (ps.friction * fn_);
                 self.normal[j] += fn_;
                 let c = roller.position;
-                loads.add(BodyRef::Rigid(ri), normal + friction, (p - c).cross(&normal) + (point - c).cross(&friction));
+                loads.add(
+                    BodyRef::Rigid(ri),
+                    normal + friction,
+                    (p - c).cross(&normal) + (point - c).cross(&friction),
+                );
                 cage_force -= normal + friction;
                 cage_torque -= (p - cage.position).cross(&normal) + (point - cage.position).cross(&friction);
             }
         }
         loads.add(BodyRef::Rigid(self.bodies.cage), cage_force, cage_torque);
-        self.cage_load =
-            [cage_force.x, cage_force.y, cage_force.z, cage_torque.dot(&axis), cage.angular_velocity.dot(&axis)];
+        self.cage_load = [
+            cage_force.x,
+            cage_force.y,
+            cage_force.z,
+            cage_torque.dot(&axis),
+            cage.angular_velocity.dot(&axis),
+        ];
     }
 
     /// Σ K (9/19) δ^(19/9) over the touching roller ends.

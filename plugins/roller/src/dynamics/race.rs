@@ -202,7 +202,9 @@ impl ForceElement for RollerRaceContact {
             for k in 0..n {
                 let x = slices.x[k];
                 let pk = c + a * x;
-                let Some((delta, er_l)) = Self::approach(inner, touch, &(rm.transpose() * (pk - o)), slices.drop[k]) else {
+                let Some((delta, er_l)) =
+                    Self::approach(inner, touch, &(rm.transpose() * (pk - o)), slices.drop[k])
+                else {
                     continue;
                 };
                 if delta <= 0.0 {
@@ -241,7 +243,9 @@ impl ForceElement for RollerRaceContact {
             for k in 0..n {
                 let q = sl[k];
                 let pk = c + a * slices.x[k];
-                let Some((_, er_l)) = Self::approach(inner, touch, &(rm.transpose() * (pk - o)), 0.0) else { continue };
+                let Some((_, er_l)) = Self::approach(inner, touch, &(rm.transpose() * (pk - o)), 0.0) else {
+                    continue;
+                };
                 let er = rm * er_l;
                 let et = axis.cross(&er);
                 let point = pk - er * (side * self.half_d);
@@ -261,7 +265,9 @@ impl ForceElement for RollerRaceContact {
                     continue;
                 }
                 let pk = c + a * slices.x[k];
-                let Some((_, er_l)) = Self::approach(inner, touch, &(rm.transpose() * (pk - o)), 0.0) else { continue };
+                let Some((_, er_l)) = Self::approach(inner, touch, &(rm.transpose() * (pk - o)), 0.0) else {
+                    continue;
+                };
                 let er = rm * er_l;
                 let et = axis.cross(&er);
                 let [mt, ma] = self.mu[k];
