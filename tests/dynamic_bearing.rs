@@ -156,16 +156,7 @@ fn frictionless_bearing_conserves_energy() {
         "left.dynamics.pocket={hydrodynamics={type=\"none\"}, friction=0.0, damping_ratio=0.0}",
         "left.dynamics.land={hydrodynamics={type=\"none\"}, friction=0.0, damping_ratio=0.0}",
     ]);
-    let mut e0 = f64::NAN;
-    let mut worst: f64 = 0.0;
-    let (_, _, stats) = common::integrate(&loaded, 1e-4, |t, y, m| {
-        let e = m.energy(t, y);
-        let total = e.kinetic + e.potential;
-        if e0.is_nan() {
-            e0 = total;
-        }
-        worst = worst.max((total - e0).abs() / e0.abs());
-    });
+    let (worst, e0, stats) = common::energy_drift(&loaded, 1e-4);
     eprintln!("measured: energy drift {worst:.3e} of {e0:.4} J over 10 revolutions ({} steps)", stats.steps);
     assert!(worst < 1e-6, "energy drift {worst:.3e}");
 }

@@ -120,16 +120,7 @@ fn frictionless_undamped_roller_bearing_conserves_energy() {
         "crb.dynamics.pocket={friction=0.0, damping_ratio=0.0}",
         "crb.dynamics.drag={coefficient=0.0}",
     ]);
-    let mut e0 = f64::NAN;
-    let mut worst: f64 = 0.0;
-    let (_, _, stats) = common::integrate(&loaded, 5e-5, |t, y, m| {
-        let e = m.energy(t, y);
-        let total = e.kinetic + e.potential;
-        if e0.is_nan() {
-            e0 = total;
-        }
-        worst = worst.max((total - e0).abs() / e0.abs());
-    });
+    let (worst, e0, stats) = common::energy_drift(&loaded, 5e-5);
     eprintln!("measured: energy drift {worst:.3e} of {e0:.4} J over 2 ms ({} steps)", stats.steps);
     assert!(worst < 1e-6, "energy drift {worst:.3e}");
 }
@@ -151,4 +142,37 @@ fn cage_slip_rises_as_the_radial_load_falls_at_speed() {
     assert!(light > heavy + 5e-4, "slip {light} at 50 N against {heavy} at 2000 N");
     // regression (this model, 2026-12-17)
     assert!((heavy - 1.691e-3).abs() < 5e-6 && (light - 2.326e-3).abs() < 5e-6, "{heavy} {light}");
+}
+
+/// Item 5: the spindle scene runs with its rear bearing dynamic (the `--set` of the scene's
+/// header): 0.3 ms of 22 rollers and the cage beside the two ball springs. The cage starts and
+/// stays at the kinematic speed (1 %). The run starts with only the rear node at its
+/// quasi-static displacement (not at the spindle's static equilibrium), so the inner race's force
+/// on the ring at 0.3 ms is a transient's value: kept as a regression, not as a reference.
+#[test]
+fn spindle_runs_with_the_dynamic_rear_bearing() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/spindle-db-crb.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let sets = [
+        "rear.dynamics={cage={mass=\"0.08 kg\", polar_inertia=\"1.1e-4 kg m^2\", diametral_inertia=\"6e-5 kg m^2\"}}",
+        "output.channels=[\"spindle.n0.u_y\", \"rear.inner_race.force.y\", \"rear.pockets.cage_speed\"]",
+        "simulation.duration=\"0.3 ms\"",
+    ];
+    let o: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+    let loaded =
+        LoadedScene::from_str(&text, "spindle-db-crb.toml", path.parent().unwrap().to_path_buf(), &o)
+            .unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<String> =
+        ["rear.inner_race.force.y", "rear.pockets.cage_speed"].map(String::from).to_vec();
+    let (mut fy, mut wc) = (0.0, 0.0);
+    sampled(&loaded, &names, 0.99, |o| {
+        fy = o[0];
+        wc = o[1];
+    });
+    let kinematic = 0.5 * 18000.0 * std::f64::consts::PI / 30.0 * (1.0 - 9.0 / 77.5);
+    eprintln!(
+        "measured at 0.3 ms: rear inner-race force on the ring F_y {fy:.3} N, cage {wc:.3} rad/s (kinematic {kinematic:.3})"
+    );
+    assert!((wc / kinematic - 1.0).abs() < 0.01, "cage {wc}");
+    assert!((fy + 7.479).abs() < 0.01, "F_y {fy}");
 }

@@ -55,6 +55,22 @@ pub fn integrate_model(
     (model, integ.y().to_vec(), stats)
 }
 
+/// Integrate a loaded scene and return the largest relative change of its total mechanical
+/// energy from the start (sampled every `dt`), with the integrator's statistics.
+pub fn energy_drift(scene: &LoadedScene, dt: f64) -> (f64, f64, raceway_core::solver::Stats) {
+    let mut e0 = f64::NAN;
+    let mut worst: f64 = 0.0;
+    let (_, _, stats) = integrate(scene, dt, |t, y, m| {
+        let e = m.energy(t, y);
+        let total = e.kinetic + e.potential;
+        if e0.is_nan() {
+            e0 = total;
+        }
+        worst = worst.max((total - e0).abs() / e0.abs());
+    });
+    (worst, e0, stats)
+}
+
 /// Least-squares fit of a·cos(ωt) + b·sin(ωt) + c to samples; returns (a, b, c).
 pub fn fit_harmonic(t: &[f64], x: &[f64], w: f64) -> (f64, f64, f64) {
     // normal equations of a 3×3 system

@@ -83,14 +83,7 @@ impl BallPocketContact {
             ));
         }
         let z = g.ball_count;
-        let rp = 0.5 * g.pitch_diameter;
-        let mut centres = Vec::with_capacity(z);
-        let mut tangents = Vec::with_capacity(z);
-        for j in 0..z {
-            let (s, c) = (2.0 * PI * j as f64 / z as f64).sin_cos();
-            centres.push(Vec3::new(0.0, rp * c, rp * s));
-            tangents.push(Vec3::new(0.0, -s, c));
-        }
+        let (centres, tangents) = pocket_frames(z, 0.5 * g.pitch_diameter);
         let (rx, ry) = cylindrical_pocket_radii(g.ball_diameter, cage.pocket_clearance);
         let bm = &g.ball_material;
         let e = effective_modulus(
@@ -133,6 +126,18 @@ impl BallPocketContact {
             candidates: Vec::with_capacity(z),
         })
     }
+}
+
+/// The pockets of a cage of `z` pockets on the pitch radius `rp`, in the cage frame: pocket j's
+/// centre at azimuth 2πj/z (from +y towards +z) and its circumferential direction. Shared with
+/// the roller bearing's pockets.
+pub fn pocket_frames(z: usize, rp: f64) -> (Vec<Vec3>, Vec<Vec3>) {
+    (0..z)
+        .map(|j| {
+            let (s, c) = (2.0 * PI * j as f64 / z as f64).sin_cos();
+            (Vec3::new(0.0, rp * c, rp * s), Vec3::new(0.0, -s, c))
+        })
+        .unzip()
 }
 
 #[typetag::serde(name = "ball_pocket_contact")]

@@ -112,7 +112,7 @@ impl RollerBearingComponent {
                 m.check().map_err(|e| BuildError::at("dynamics.cage.material", e))?;
                 m
             }
-            None => g.roller_material.clone(),
+            None => g.roller_material,
         };
         let rm: &Material = &g.roller_material;
         let e_cage = effective_modulus(

@@ -16,12 +16,12 @@
 //! `cage_torque`) and `cage_speed` (rad/s, the cage's angular velocity about its axis).
 
 use super::{PreparedRollerDynamics, RollerBodies};
+use raceway_bearing::dynamics::pocket::pocket_frames;
 use raceway_bearing::dynamics::regularised;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
 use raceway_core::model::{BodyRef, BuildError, Context, Loads};
 use raceway_tribology::hertz::line_contact_stiffness;
-use std::f64::consts::PI;
 use std::sync::Arc;
 
 /// The roller–pocket element (scene tag `roller_pocket_contact`).
@@ -74,14 +74,7 @@ impl RollerPocketContact {
             ));
         };
         let z = g.roller_count;
-        let rp = 0.5 * g.pitch_diameter;
-        let mut centres = Vec::with_capacity(z);
-        let mut tangents = Vec::with_capacity(z);
-        for j in 0..z {
-            let (s, c) = (2.0 * PI * j as f64 / z as f64).sin_cos();
-            centres.push(Vec3::new(0.0, rp * c, rp * s));
-            tangents.push(Vec3::new(0.0, -s, c));
-        }
+        let (centres, tangents) = pocket_frames(z, 0.5 * g.pitch_diameter);
         let mc = bearing.spec.cage.inertia.mass.value();
         let m = g.roller_mass;
         Ok(RollerPocketContact {

@@ -199,7 +199,7 @@ impl ForceElement for RollerRaceContact {
             // pass 1: slice loads (and the traction inputs of the loaded ones)
             let mut total = 0.0;
             let mut any = false;
-            for k in 0..n {
+            for (k, slot) in sl.iter_mut().enumerate() {
                 let x = slices.x[k];
                 let pk = c + a * x;
                 let Some((delta, er_l)) =
@@ -215,7 +215,7 @@ impl ForceElement for RollerRaceContact {
                 let rate = -side * (roller.point_velocity(&pk) - ring.point_velocity(&pk)).dot(&er);
                 let damping = 2.0 * dy.damping_ratio * (stiff * self.slice_mass).sqrt();
                 let q = (elastic + damping * rate).max(0.0);
-                sl[k] = q;
+                *slot = q;
                 total += q;
                 any |= q > 0.0;
             }
@@ -240,8 +240,7 @@ impl ForceElement for RollerRaceContact {
             let mut force = Vec3::zeros();
             let mut torque = Vec3::zeros();
             let mut ring_t = Vec3::zeros();
-            for k in 0..n {
-                let q = sl[k];
+            for (k, &q) in sl.iter().enumerate() {
                 let pk = c + a * slices.x[k];
                 let Some((_, er_l)) = Self::approach(inner, touch, &(rm.transpose() * (pk - o)), 0.0) else {
                     continue;
@@ -259,8 +258,7 @@ impl ForceElement for RollerRaceContact {
                 };
             }
             dy.traction.coefficients(&self.inputs, &mut self.mu);
-            for k in 0..n {
-                let q = sl[k];
+            for (k, &q) in sl.iter().enumerate() {
                 if q <= 0.0 {
                     continue;
                 }
