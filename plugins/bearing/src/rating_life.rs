@@ -10,6 +10,14 @@
 //! Reference life (ISO/TS 16281 route): capacities from C at the nominal angle, the inner ring
 //! rotating relative to the load (cubic mean of Q_i), the outer stationary (10/3 mean of Q_o),
 //! combined with e = 10/9.
+//!
+//! Along a time run ([`run_reference_life`]): the same reference life from the recorded
+//! contact-load histories (`<bearing>.inner_race.ball<j>.load`, `….outer_race.ball<j>.load`):
+//! each ball's history reduced to its time-equivalent load with the ring's exponent (the cubic
+//! mean for the rotating inner ring, 10/3 for the outer;
+//! [`raceway_tribology::life::reference::time_equivalent_load`]), then combined as one
+//! distribution. A steady run gives the quasi-static value; what the dynamics add (load
+//! fluctuation, cage and ball motion) shortens it through the power means.
 
 use crate::geometry::BearingGeometry;
 use crate::quasistatic::QuasiStaticSolution;
@@ -19,7 +27,7 @@ use raceway_tribology::life::rating::{
     RatingGeometry, dynamic_rating_ball, fatigue_load_limit, static_rating_ball,
 };
 use raceway_tribology::life::reference::{
-    ReferenceLife, RingLoading, capacities_from_rating_ball, reference_rating_life,
+    ReferenceLife, RingLoading, capacities_from_rating_ball, reference_rating_life, time_equivalent_load,
 };
 use raceway_tribology::life::{ContactKind, LifeError, basic_rating_life_mrev, life_hours};
 use serde::{Deserialize, Serialize};
@@ -169,12 +177,9 @@ pub fn bearing_life(
     };
     let modified =
         modified_life(ContactKind::Point, l10, nu, rpm, g.pitch_diameter, cu, p, e_c, spec.reliability);
-    let cap = capacities_from_rating_ball(c, &rg, g.inner_conformity, g.outer_conformity);
     let qi: Vec<f64> = s.balls.iter().map(|b| b.load_inner).collect();
     let qo: Vec<f64> = s.balls.iter().map(|b| b.load_outer).collect();
-    let inner = RingLoading { capacity: cap.inner, loads: &qi, laminae: 1, rotating: !spec.rotating_load };
-    let outer = RingLoading { capacity: cap.outer, loads: &qo, laminae: 1, rotating: spec.rotating_load };
-    let reference = reference_rating_life(ContactKind::Point, &inner, &outer);
+    let reference = reference_of_loads(g, c, &qi, &qo, spec);
     Ok(BearingLife {
         dynamic_load_rating_n: c,
         static_load_rating_n: c0,
@@ -192,6 +197,55 @@ pub fn bearing_life(
         modified,
         reference,
     })
+}
+
+/// The ISO/TS 16281 reference life of ball loads `qi`, `qo` (N, one per ball) with the ISO 281
+/// rating `c` (N): the inner ring rotating relative to the load unless `spec.rotating_load`.
+fn reference_of_loads(g: &BearingGeometry, c: f64, qi: &[f64], qo: &[f64], spec: &LifeSpec) -> ReferenceLife {
+    let cap = capacities_from_rating_ball(c, &rating_geometry(g), g.inner_conformity, g.outer_conformity);
+    let inner = RingLoading { capacity: cap.inner, loads: qi, laminae: 1, rotating: !spec.rotating_load };
+    let outer = RingLoading { capacity: cap.outer, loads: qo, laminae: 1, rotating: spec.rotating_load };
+    reference_rating_life(ContactKind::Point, &inner, &outer)
+}
+
+/// The names of a dynamic bearing's recorded contact loads, per ball: (inner, outer) race
+/// channels `<bearing>.inner_race.ball<j>.load` and `<bearing>.outer_race.ball<j>.load`, the
+/// histories [`run_reference_life`] takes, in ball order.
+pub fn contact_load_channels(bearing: &str, ball_count: usize) -> (Vec<String>, Vec<String>) {
+    let names = |race: &str| (0..ball_count).map(|j| format!("{bearing}.{race}.ball{j}.load")).collect();
+    (names("inner_race"), names("outer_race"))
+}
+
+/// The ISO/TS 16281 reference life (Mrev, with its ring details) of bearing `g` over a time run,
+/// from each ball's recorded contact-load history on the inner and outer race (N, equally spaced
+/// samples; `inner[j]` is ball j's, as [`contact_load_channels`] names them). Each history is
+/// reduced to its time-equivalent load with its ring's exponent, then the rings combine as at a
+/// quasi-static solution (module doc). Errors: one history per ball on each race, and the
+/// ISO 281 rating's range.
+pub fn run_reference_life(
+    g: &BearingGeometry,
+    inner: &[&[f64]],
+    outer: &[&[f64]],
+    spec: &LifeSpec,
+) -> Result<ReferenceLife, LifeError> {
+    if inner.len() != g.ball_count || outer.len() != g.ball_count {
+        return Err(LifeError::OutOfRange(format!(
+            "a run's life needs one load history per ball on each race: {} balls, {} inner and {} outer histories",
+            g.ball_count,
+            inner.len(),
+            outer.len()
+        )));
+    }
+    let c = dynamic_rating_ball(&rating_geometry(g))?;
+    let kind = ContactKind::Point;
+    let (mi, mo) = if spec.rotating_load {
+        (kind.stationary_mean_exponent(), kind.rotating_mean_exponent())
+    } else {
+        (kind.rotating_mean_exponent(), kind.stationary_mean_exponent())
+    };
+    let qi: Vec<f64> = inner.iter().map(|h| time_equivalent_load(h, mi)).collect();
+    let qo: Vec<f64> = outer.iter().map(|h| time_equivalent_load(h, mo)).collect();
+    Ok(reference_of_loads(g, c, &qi, &qo, spec))
 }
 
 #[cfg(test)]
@@ -290,6 +344,67 @@ mod tests {
         for (k, want) in [(1, 4323.3), (3, 3381.5), (7, 1134.9)] {
             assert!(rel(lives[k], want) < 1e-3, "{k}: {}", lives[k]);
         }
+    }
+
+    fn view(h: &[Vec<f64>]) -> Vec<&[f64]> {
+        h.iter().map(Vec::as_slice).collect()
+    }
+
+    #[test]
+    fn a_steady_run_has_the_quasi_static_reference_life() {
+        // constant histories at the Jones–Harris loads: the quasi-static value
+        let (g, s) = solve(Operating::axial(1180.0, 0.0).dofs, 5400.0);
+        let spec = LifeSpec::default();
+        let quasi = bearing_life(&g, &s, &spec).unwrap().reference;
+        let hi: Vec<Vec<f64>> = s.balls.iter().map(|b| vec![b.load_inner; 50]).collect();
+        let ho: Vec<Vec<f64>> = s.balls.iter().map(|b| vec![b.load_outer; 50]).collect();
+        let run = run_reference_life(&g, &view(&hi), &view(&ho), &spec).unwrap();
+        assert!(rel(run.life_mrev, quasi.life_mrev) < 1e-12, "{run:?} {quasi:?}");
+        // a radial load: every ball passes through every loaded azimuth in turn (ball j sits at
+        // ball (j + k) mod Z's position in sample k), so each history's power mean is the
+        // distribution's and the run's life is the quasi-static one, for both rings' exponents
+        let mut dofs = Operating::axial(1180.0, 0.0).dofs;
+        dofs[2] = RingDof::Force(-3000.0);
+        let (g, s) = solve(dofs, 5400.0);
+        let quasi = bearing_life(&g, &s, &spec).unwrap().reference;
+        let z = s.balls.len();
+        let pass = |f: &dyn Fn(usize) -> f64| -> Vec<Vec<f64>> {
+            (0..z).map(|j| (0..3 * z).map(|k| f((j + k) % z)).collect()).collect()
+        };
+        let (hi, ho) = (pass(&|i| s.balls[i].load_inner), pass(&|i| s.balls[i].load_outer));
+        let run = run_reference_life(&g, &view(&hi), &view(&ho), &spec).unwrap();
+        assert!(rel(run.life_mrev, quasi.life_mrev) < 1e-12, "{} {}", run.life_mrev, quasi.life_mrev);
+        // not the same as averaging the loads first: the 10/3 outer mean of a varying history
+        assert!(run.outer.equivalent_load_n > quasi.outer.equivalent_load_n * (1.0 - 1e-12));
+        // a ±20 % fluctuation of every contact load (sampled sinusoid) shortens the life;
+        // by hand: the inner ring's damage grows by (mean (1 + 0.2 sin)³)^(10/9) = 1.06^(10/9),
+        // the outer's by ≈ mean (1 + 0.2 sin)^(10/3) ≈ 1.078; the life, dominated by the inner
+        // ring, by their combination^(−9/10) ≈ 0.942 (regression to the fourth digit)
+        let wobble = |h: &[Vec<f64>]| -> Vec<Vec<f64>> {
+            h.iter()
+                .map(|v| {
+                    let n = v.len();
+                    v.iter()
+                        .enumerate()
+                        .map(|(k, q)| {
+                            q * (1.0 + 0.2 * (2.0 * std::f64::consts::PI * k as f64 / n as f64).sin())
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        let shaken = run_reference_life(&g, &view(&wobble(&hi)), &view(&wobble(&ho)), &spec).unwrap();
+        let ratio = shaken.life_mrev / run.life_mrev;
+        assert!((ratio - 0.9417).abs() < 1e-4, "{ratio}");
+        // one history per ball on each race
+        assert!(run_reference_life(&g, &view(&hi[1..]), &view(&ho), &spec).is_err());
+    }
+
+    #[test]
+    fn contact_load_channels_are_the_race_signals() {
+        let (i, o) = contact_load_channels("left", 2);
+        assert_eq!(i, ["left.inner_race.ball0.load", "left.inner_race.ball1.load"]);
+        assert_eq!(o[1], "left.outer_race.ball1.load");
     }
 
     #[test]

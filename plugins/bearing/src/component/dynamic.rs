@@ -1,11 +1,12 @@
 //! The dynamic bearing's expansion (paper Eqs. 1–32, [`crate::dynamics`]): the inner ring as an
 //! attached body on its node, every ball and the cage as rigid bodies started from the
-//! Jones–Harris solution, and the four contact elements.
+//! Jones–Harris solution, the four contact elements and the power totals.
 
 use super::BallBearingComponent;
 use crate::broad_phase::BroadPhase;
 use crate::dynamics::land::CageLandContact;
 use crate::dynamics::pocket::BallPocketContact;
+use crate::dynamics::power::BearingPower;
 use crate::dynamics::race::{BallRaceContact, Race};
 use crate::dynamics::{BoundBodies, DynamicsSpec, PreparedDynamics, RingFrame};
 use crate::quasistatic::{Operating, RingDof};
@@ -185,10 +186,12 @@ impl BallBearingComponent {
         let pockets =
             BallPocketContact::new(format!("{n}.pockets"), p.clone(), bodies.clone(), BroadPhase::default())?;
         let land = CageLandContact::new(format!("{n}.land"), p.clone(), bodies)?;
+        let power = BearingPower { name: format!("{n}.power"), bearing: p.clone() };
         b.add_element(Box::new(inner));
         b.add_element(Box::new(outer));
         b.add_element(Box::new(pockets));
         b.add_element(Box::new(land));
+        b.add_element(Box::new(power));
         Ok(())
     }
 }

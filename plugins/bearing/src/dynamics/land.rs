@@ -9,6 +9,7 @@
 //! friction μ_cr·F_n against the sliding of cage and ring surfaces (Eq. 28), sum on the cage and,
 //! reversed, on the ring (Eq. 29).
 
+use super::power::{Slot, drive_speed};
 use super::{BoundBodies, Guide, PreparedDynamics, checked_cage, regularised};
 use crate::component_made::component_made_serde;
 use raceway_core::element::{ForceElement, SignalSpec};
@@ -41,7 +42,8 @@ pub struct CageLandContact {
     /// The bearing, shared with its other elements.
     pub bearing: Arc<PreparedDynamics>,
     bound: Bound,
-    last: [f64; 8],
+    /// the signals of the last evaluation
+    last: [f64; 10],
 }
 
 component_made_serde!(CageLandContact, "cage_land_contact", "with a `dynamics` table");
@@ -90,7 +92,7 @@ impl CageLandContact {
             cage_mass,
             viscosity: g.lubricant.viscosity.value(),
         };
-        Ok(CageLandContact { name, bearing, bound, last: [0.0; 8] })
+        Ok(CageLandContact { name, bearing, bound, last: [0.0; 10] })
     }
 }
 
@@ -122,6 +124,8 @@ impl ForceElement for CageLandContact {
         let mut force = Vec3::zeros();
         let mut torque = Vec3::zeros();
         let mut contact_total = 0.0;
+        // Σ K δ^(10/9) δ̇: the rate of the line contacts' stored energy
+        let mut elastic_power = 0.0;
         let mut eps_max: f64 = 0.0;
         for &(x, share) in &b.strips {
             let centre = cage.position + cage_axis * x;
@@ -156,6 +160,7 @@ impl ForceElement for CageLandContact {
                 let damping = 2.0 * ls.damping_ratio * (k_lin * b.cage_mass).sqrt();
                 let fn_ = (b.stiffness * delta.powf(10.0 / 9.0) + damping * eps_rate * b.clearance).max(0.0);
                 contact_total += fn_;
+                elastic_power += b.stiffness * delta.powf(10.0 / 9.0) * eps_rate * b.clearance;
                 let point = if b.outer { centre + dir * b.radius } else { centre - dir * b.radius };
                 let slide = cage.point_velocity(&point) - ring.point_velocity(&point);
                 let slide_t = slide - dir * slide.dot(&dir);
@@ -168,6 +173,17 @@ impl ForceElement for CageLandContact {
         // the same loads, reversed, on the ring (torque about the ring centre)
         let arm = cage.position - ring.position;
         loads.add(ring_frame.body, -force, -(torque + arm.cross(&force)));
+        // power of the loads on cage and ring: F·(v_c − v_r − ω_r × arm) + T·(ω_c − ω_r)
+        let power = force.dot(&(cage.velocity - ring.velocity - ring.angular_velocity.cross(&arm)))
+            + torque.dot(&(cage.angular_velocity - ring.angular_velocity));
+        let loss = -power - elastic_power;
+        let spin_torque = -(torque + arm.cross(&force)).dot(&axis);
+        let drive = -spin_torque * drive_speed(ctx, ring_frame.body);
+        let ledger = &self.bearing.power;
+        ledger.set(Slot::Land, loss);
+        ledger.set(Slot::LandDrive, drive);
+        let driven = matches!(ring_frame.body, BodyRef::Attached(_));
+        ledger.set(Slot::LandTorque, if driven { spin_torque } else { 0.0 });
         let c = cage.position - ring.position;
         let c = c - axis * c.dot(&axis);
         self.last = [
@@ -179,6 +195,8 @@ impl ForceElement for CageLandContact {
             c.dot(&e2),
             w_cage,
             torque.dot(&axis),
+            loss,
+            drive,
         ];
     }
 
@@ -210,10 +228,12 @@ impl ForceElement for CageLandContact {
             SignalSpec::new("cage_centre.z", "m"),
             SignalSpec::new("cage_speed", "rad/s"),
             SignalSpec::new("torque", "N m"),
+            SignalSpec::new("power_loss", "W"),
+            SignalSpec::new("drive_power", "W"),
         ]
     }
 
     fn write_signals(&self, out: &mut [f64]) {
-        out[..8].copy_from_slice(&self.last);
+        out[..10].copy_from_slice(&self.last);
     }
 }

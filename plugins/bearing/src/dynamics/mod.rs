@@ -10,7 +10,9 @@
 //! - [`pocket::BallPocketContact`] (`ball_pocket_contact`, Eqs. 13–19): cylindrical pockets,
 //!   hydrodynamic film above the composite roughness, Hertz + damping + friction below;
 //! - [`land::CageLandContact`] (`cage_land_contact`, Eqs. 20–29): the guide land in axial strips,
-//!   short journal bearing film, line contact K δ^(10/9) with friction where it touches.
+//!   short journal bearing film, line contact K δ^(10/9) with friction where it touches;
+//! - [`power::BearingPower`] (`ball_bearing_power`, no loads): the bearing's power loss and drive
+//!   from what the three write at every evaluation (issue 16).
 //!
 //! The component `angular_contact_ball_bearing` expands into all of this when its table has a
 //! `dynamics` sub-table, and starts the bodies from the Jones–Harris solution
@@ -39,6 +41,7 @@
 pub mod equivalent;
 pub mod land;
 pub mod pocket;
+pub mod power;
 pub mod race;
 
 use crate::geometry::{BearingGeometry, TABLE_NODES};
@@ -256,6 +259,8 @@ pub struct PreparedDynamics {
     /// The `dynamics` table, resolved: `preload` is None, `preload_shift` the bearing's shift,
     /// `traction` reads the bearing's lubricant where its own table leaves it out.
     pub spec: DynamicsSpec,
+    /// The elements' power parts of their last evaluation ([`power`]).
+    pub(crate) power: power::PowerLedger,
 }
 
 impl PreparedDynamics {
@@ -270,7 +275,7 @@ impl PreparedDynamics {
         if let Some(law) = spec.traction.for_lubricant(&lubricant) {
             spec.traction = law;
         }
-        PreparedDynamics { bearing, spec }
+        PreparedDynamics { bearing, spec, power: power::PowerLedger::default() }
     }
 
     /// The checked geometry.

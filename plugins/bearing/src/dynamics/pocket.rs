@@ -11,6 +11,7 @@
 //! wall (Eqs. 17–18). The forces act at the ball's surface point towards the wall, on the ball and
 //! reversed on the cage (Eq. 19).
 
+use super::power::Slot;
 use super::{BoundBodies, PreparedDynamics, checked_cage, regularised};
 use crate::broad_phase::{BroadPhase, PocketCandidates};
 use crate::component_made::component_made_serde;
@@ -53,6 +54,8 @@ pub struct BallPocketContact {
     bound: Bound,
     normal: Vec<f64>,
     orbital: Vec<f64>,
+    /// each pocket's loss of the last evaluation (W, [`super::power`])
+    loss: Vec<f64>,
     cage_load: [f64; 4],
     candidates: Vec<usize>,
 }
@@ -129,6 +132,7 @@ impl BallPocketContact {
             bound,
             normal: vec![0.0; z],
             orbital: vec![0.0; z],
+            loss: vec![0.0; z],
             cage_load: [0.0; 4],
             candidates: Vec::with_capacity(z),
         })
@@ -151,6 +155,7 @@ impl ForceElement for BallPocketContact {
         let mut cage_torque = Vec3::zeros();
         let v_reg = ps.friction_regularisation.value();
         self.normal.fill(0.0);
+        self.loss.fill(0.0);
         for (j, &bi) in b.bodies.balls.iter().enumerate() {
             let ball = ctx.rigid(bi);
             let r = ball.position - cage.position;
@@ -196,22 +201,28 @@ impl ForceElement for BallPocketContact {
                     .total()
             };
             let film = film_at(h, h_rate) - film_at(b.half_clearance + rho, -h_rate);
-            let mut contact = 0.0;
+            let (mut contact, mut elastic) = (0.0, 0.0);
             if h < b.roughness {
                 let delta = b.roughness - h;
                 let root = delta.sqrt();
                 let damping = 2.0 * ps.damping_ratio * (1.5 * b.stiffness * root * b.effective_mass).sqrt();
-                contact = (b.stiffness * delta * root - damping * h_rate).max(0.0);
+                elastic = b.stiffness * delta * root;
+                contact = (elastic - damping * h_rate).max(0.0);
             }
             let normal = film + contact;
             self.normal[j] = normal;
-            let force = -m * normal - regularised(&v_t, v_reg) * (ps.friction * contact);
+            let sliding = regularised(&v_t, v_reg) * (ps.friction * contact);
+            let force = -m * normal - sliding;
+            // −F·v_rel less the Hertz energy's rate: the normal force's power on the closing rate
+            // (m·v_rel = −ḣ) and the friction's on the sliding
+            self.loss[j] = -(normal - elastic) * h_rate + sliding.dot(&v_t);
             loads.add(BodyRef::Rigid(bi), force, r_contact.cross(&force));
             cage_force -= force;
             cage_torque -= (point - cage.position).cross(&force);
         }
         loads.add(BodyRef::Rigid(b.bodies.cage), cage_force, cage_torque);
         self.cage_load = [cage_force.x, cage_force.y, cage_force.z, cage_torque.dot(&axis)];
+        self.bearing.power.set(Slot::Pockets, self.loss.iter().sum());
     }
 
     /// Hertz potential 0.4 K_bd (σ − h)^2.5 of the pockets in contact (the films store nothing).
@@ -233,24 +244,26 @@ impl ForceElement for BallPocketContact {
 
     fn signals(&self) -> Vec<SignalSpec> {
         let z = self.bearing.geometry().ball_count;
-        let mut v = Vec::with_capacity(2 * z + 4);
+        let mut v = Vec::with_capacity(3 * z + 5);
         for j in 0..z {
             v.push(SignalSpec::new(format!("ball{j}.pocket_force"), "N"));
             v.push(SignalSpec::new(format!("ball{j}.orbital_speed"), "rad/s"));
+            v.push(SignalSpec::new(format!("ball{j}.power_loss"), "W"));
         }
         for c in ["x", "y", "z"] {
             v.push(SignalSpec::new(format!("cage_force.{c}"), "N"));
         }
         v.push(SignalSpec::new("cage_torque", "N m"));
+        v.push(SignalSpec::new("power_loss", "W"));
         v
     }
 
     fn write_signals(&self, out: &mut [f64]) {
         let z = self.normal.len();
         for j in 0..z {
-            out[2 * j] = self.normal[j];
-            out[2 * j + 1] = self.orbital[j];
+            out[3 * j..3 * j + 3].copy_from_slice(&[self.normal[j], self.orbital[j], self.loss[j]]);
         }
-        out[2 * z..2 * z + 4].copy_from_slice(&self.cage_load);
+        out[3 * z..3 * z + 4].copy_from_slice(&self.cage_load);
+        out[3 * z + 4] = self.loss.iter().sum();
     }
 }

@@ -11,12 +11,14 @@
 //! moments are summed on the ball and, reversed, on the ring (Eqs. 9–12). Contact damping
 //! c = 2ζ√(k_c m_b) acts on the rate of overlap; the normal force never pulls.
 
+use super::power::{Slot, drive_speed};
 use super::{BoundBodies, ContactTable, PreparedDynamics, groove_centre, strip_weights};
 use crate::component_made::component_made_serde;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
 use raceway_core::model::{BodyRef, BuildError, Context, Loads};
 use raceway_tribology::ehl::{FilmInput, FilmThickness};
+use raceway_tribology::friction::rolling::rolling_resistance;
 use raceway_tribology::traction::TractionInput;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -53,6 +55,10 @@ pub struct ContactState {
     entrainment: f64,
     /// Slide-to-roll ratio.
     slide_roll: f64,
+    /// Traction × slip power over the strips, sliding and spin (W, ≥ 0 for a dissipative law).
+    pub traction_power: f64,
+    /// Contact damping power: (Q − Q_elastic) δ̇ (W; see [`super::power`]).
+    pub damping_power: f64,
 }
 
 impl ContactState {
@@ -60,6 +66,36 @@ impl ContactState {
     pub fn contact_angle(&self) -> f64 {
         self.sin_cos.0.atan2(self.sin_cos.1)
     }
+
+    /// Power the contact dissipates: traction and damping (W).
+    pub fn power_loss(&self) -> f64 {
+        self.traction_power + self.damping_power
+    }
+}
+
+/// Per-ball signals of a race element.
+const PER_BALL: usize = 6;
+
+/// The EHL rolling-resistance power of a contact estimated from its state (W): Goksem–Hargreaves
+/// ([`rolling_resistance`], the ball as a strip of width 2a, as the quasi-static friction does) at
+/// the contact's load and entrainment speed. Not a force of the dynamic model ([`super::power`]).
+fn rolling_power(b: &Bound, st: &ContactState) -> f64 {
+    if st.load <= 0.0 || st.overlap <= 0.0 {
+        return 0.0;
+    }
+    let cos_a = st.sin_cos.1;
+    let c = b.table.nearest(cos_a);
+    let (a, _) = b.table.semi_axes(cos_a, st.overlap.sqrt());
+    let force = rolling_resistance(
+        st.load,
+        c.rx,
+        2.0 * a,
+        st.entrainment,
+        b.viscosity,
+        b.pressure_viscosity,
+        c.e_prime,
+    );
+    force * st.entrainment
 }
 
 /// Central film thickness of a contact from its state (0 without load or entrainment).
@@ -168,6 +204,8 @@ pub struct BallRaceContact {
     bound: Bound,
     state: Vec<ContactState>,
     ring_load: [f64; 6],
+    /// Power the drive gives through this race (W; 0 unless the ring is the driven inner ring).
+    drive_power: f64,
 }
 
 component_made_serde!(BallRaceContact, "ball_race_contact", "with a `dynamics` table (one per race)");
@@ -227,7 +265,7 @@ impl BallRaceContact {
             xi,
         };
         let state = vec![ContactState::default(); g.ball_count];
-        Ok(BallRaceContact { name, race, bearing, bound, state, ring_load: [0.0; 6] })
+        Ok(BallRaceContact { name, race, bearing, bound, state, ring_load: [0.0; 6], drive_power: 0.0 })
     }
 
     /// Per-ball contact states of the last evaluation.
@@ -282,6 +320,8 @@ impl ForceElement for BallRaceContact {
             let damping = 2.0 * dy.damping_ratio * (1.5 * k * root * b.ball_mass).sqrt();
             let load = (elastic + damping * rate).max(0.0);
             st.load = load;
+            // the normal force's power less the stored elastic energy's rate (with the clip)
+            st.damping_power = (load - elastic) * rate;
             if load <= 0.0 {
                 continue;
             }
@@ -331,17 +371,22 @@ impl ForceElement for BallRaceContact {
             // (w × e_t = −n, w × n = e_t, n × e_t = w, n × w = −e_t)
             let (mut s_t, mut s_w, mut s_q) = (0.0, 0.0, 0.0);
             let (mut m_n, mut m_t, mut m_w) = (0.0, 0.0, 0.0);
+            // Σ q_k μ_k·s_k: the strips' traction power (μ opposes slip: negative)
+            let mut slip_power = 0.0;
             for k in 0..b.mu.len() {
                 let q = load * b.weights[k];
                 let (x, z) = b.xz[k];
                 let [mt, mw] = b.mu[k];
+                let [ut, uw] = b.inputs[k].slip_velocity;
                 s_t += q * mt;
                 s_w += q * mw;
                 s_q += q;
                 m_n -= q * x * mt;
                 m_t -= q * (x + z * mw);
                 m_w += q * z * mt;
+                slip_power += q * (mt * ut + mw * uw);
             }
+            st.traction_power = -slip_power;
             let force = et * s_t + w * s_w - n * s_q;
             let torque = n * m_n + et * m_t + w * m_w;
             loads.add(BodyRef::Rigid(bi), force, torque);
@@ -352,6 +397,20 @@ impl ForceElement for BallRaceContact {
         loads.add(ring_frame.body, ring_force, ring_torque);
         self.ring_load =
             [ring_force.x, ring_force.y, ring_force.z, ring_torque.x, ring_torque.y, ring_torque.z];
+        let (traction, damping) =
+            self.state.iter().fold((0.0, 0.0), |(t, d), s| (t + s.traction_power, d + s.damping_power));
+        let spin_torque = ring_torque.dot(&axis);
+        self.drive_power = -spin_torque * drive_speed(ctx, ring_frame.body);
+        let ledger = &self.bearing.power;
+        if b.inner {
+            ledger.set(Slot::InnerTraction, traction);
+            ledger.set(Slot::InnerDamping, damping);
+            ledger.set(Slot::InnerDrive, self.drive_power);
+            ledger.set(Slot::InnerTorque, spin_torque);
+        } else {
+            ledger.set(Slot::OuterTraction, traction);
+            ledger.set(Slot::OuterDamping, damping);
+        }
     }
 
     /// Σ 0.4 K(α) δ^2.5 over loaded balls (the Hertz potential at the current contact angle).
@@ -370,13 +429,14 @@ impl ForceElement for BallRaceContact {
 
     fn signals(&self) -> Vec<SignalSpec> {
         let z = self.bearing.geometry().ball_count;
-        let mut v = Vec::with_capacity(5 * z + 7);
+        let mut v = Vec::with_capacity(PER_BALL * z + 12);
         for j in 0..z {
             v.push(SignalSpec::new(format!("ball{j}.load"), "N"));
             v.push(SignalSpec::new(format!("ball{j}.contact_angle"), "rad"));
             v.push(SignalSpec::new(format!("ball{j}.slip_speed"), "m/s"));
             v.push(SignalSpec::new(format!("ball{j}.spin_to_roll"), "1"));
             v.push(SignalSpec::new(format!("ball{j}.film"), "m"));
+            v.push(SignalSpec::new(format!("ball{j}.power_loss"), "W"));
         }
         for c in ["x", "y", "z"] {
             v.push(SignalSpec::new(format!("force.{c}"), "N"));
@@ -385,27 +445,45 @@ impl ForceElement for BallRaceContact {
             v.push(SignalSpec::new(format!("moment.{c}"), "N m"));
         }
         v.push(SignalSpec::new("friction_torque", "N m"));
+        v.push(SignalSpec::new("power_loss", "W"));
+        v.push(SignalSpec::new("traction_power", "W"));
+        v.push(SignalSpec::new("damping_power", "W"));
+        v.push(SignalSpec::new("rolling_power", "W"));
+        v.push(SignalSpec::new("drive_power", "W"));
         v
     }
 
     fn write_signals(&self, out: &mut [f64]) {
         let z = self.state.len();
+        let (mut traction, mut damping, mut rolling) = (0.0, 0.0, 0.0);
         for (j, s) in self.state.iter().enumerate() {
             let film = if s.load > 0.0 {
                 film_of(self.bearing.spec.film.as_ref(), &self.bound, s, s.sin_cos.1)
             } else {
                 0.0
             };
-            out[5 * j..5 * j + 5].copy_from_slice(&[
+            out[PER_BALL * j..PER_BALL * (j + 1)].copy_from_slice(&[
                 s.load,
                 s.contact_angle(),
                 s.slip_speed,
                 s.spin_to_roll,
                 film,
+                s.power_loss(),
             ]);
+            traction += s.traction_power;
+            damping += s.damping_power;
+            rolling += rolling_power(&self.bound, s);
         }
-        out[5 * z..5 * z + 6].copy_from_slice(&self.ring_load);
+        let o = PER_BALL * z;
+        out[o..o + 6].copy_from_slice(&self.ring_load);
         // the torque of the balls on the ring about its axis (the drive supplies the opposite)
-        out[5 * z + 6] = self.ring_load[3];
+        out[o + 6] = self.ring_load[3];
+        out[o + 7..o + 12].copy_from_slice(&[
+            traction + damping,
+            traction,
+            damping,
+            rolling,
+            self.drive_power,
+        ]);
     }
 }

@@ -152,6 +152,23 @@ pub fn reference_rating_life(kind: ContactKind, inner: &RingLoading, outer: &Rin
     }
 }
 
+/// The equivalent of a contact's load history for the reference life (N): the mean of Q^m over
+/// the samples, to the power 1/m, with m the ring's equivalent-load exponent
+/// ([`ContactKind::rotating_mean_exponent`] or [`ContactKind::stationary_mean_exponent`]). Damage
+/// adds linearly in time (Palmgren–Miner), so a run's history enters as its m-th-power mean; for
+/// the ring rotating relative to the load this is the cubic mean (points). With every element's
+/// history covering the same azimuths, Σ_j Q_eq,j^m / Z is the mean over azimuth of Q(ψ)^m that
+/// [`reference_rating_life`] forms from one distribution, so a steady run gives the quasi-static
+/// life. Samples are taken as equally spaced in time; negative ones count as unloaded; 0 for an
+/// empty history.
+pub fn time_equivalent_load(history: &[f64], m: f64) -> f64 {
+    if history.is_empty() {
+        return 0.0;
+    }
+    let mean = history.iter().map(|q| q.max(0.0).powf(m)).sum::<f64>() / history.len() as f64;
+    mean.powf(1.0 / m)
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::rating::tests::{crb70, table2};
@@ -237,6 +254,19 @@ mod tests {
             assert!(rel(r.inner.lamina_capacity_n, 825.0) < 1e-3);
             assert!(rel(r.life_mrev, want) < 1e-3, "edge {edge}: {}", r.life_mrev);
         }
+    }
+
+    #[test]
+    fn time_equivalent_is_the_power_mean() {
+        assert_eq!(time_equivalent_load(&[], 3.0), 0.0);
+        assert!(rel(time_equivalent_load(&[300.0; 7], 3.0), 300.0) < 1e-15);
+        // (½(100³ + 200³))^(1/3) = 165.096…; negative samples count as zero load
+        assert!(rel(time_equivalent_load(&[100.0, 200.0], 3.0), 165.096_362_444_731_5) < 1e-12);
+        assert!(rel(time_equivalent_load(&[-5.0, 200.0], 3.0), 200.0 * 0.5f64.cbrt()) < 1e-12);
+        // the stationary ring's 10/3 mean weighs the peak more than the cubic one
+        assert!(
+            time_equivalent_load(&[100.0, 200.0], 10.0 / 3.0) > time_equivalent_load(&[100.0, 200.0], 3.0)
+        );
     }
 
     #[test]

@@ -1,0 +1,123 @@
+//! Power loss of the dynamic ball bearing in a time run (issue 16): the energy balance
+//! drive work = Σ contact losses + Δ(kinetic + potential energy) over a short run of
+//! `scenes/bearing-axial-preload.toml` (Table-2 left bearing, 1180 N preload, 10000 rpm, gravity,
+//! ADORE traction, films, damping), integrated by Simpson's rule on dense-output samples. Run with
+//! `-- --nocapture` to see the figures (VALIDATION.md, issue 16).
+
+mod common;
+
+use raceway_bearing as _;
+use raceway_core::scene::{LoadedScene, Override};
+
+const SCENE: &str = "scenes/bearing-axial-preload.toml";
+
+fn scene(sets: &[&str]) -> LoadedScene {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(SCENE);
+    let text = std::fs::read_to_string(&path).expect("scene file");
+    let o: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+    LoadedScene::from_str(&text, SCENE, path.parent().unwrap().to_path_buf(), &o)
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Composite Simpson's rule of equally spaced samples (an even number of intervals; an odd one
+/// takes its last interval by the trapezoid rule).
+fn simpson(y: &[f64], h: f64) -> f64 {
+    let n = y.len() - 1;
+    let even = n - n % 2;
+    let mut s = 0.0;
+    for k in (0..even).step_by(2) {
+        s += h / 3.0 * (y[k] + 4.0 * y[k + 1] + y[k + 2]);
+    }
+    if even < n {
+        s += 0.5 * h * (y[n - 1] + y[n]);
+    }
+    s
+}
+
+/// The run's samples of the named channels and of the model's energy.
+struct Record {
+    channels: Vec<Vec<f64>>,
+    energy: Vec<f64>,
+}
+
+fn record(loaded: &LoadedScene, names: &[&str], dt: f64) -> Record {
+    let model = loaded.build().unwrap();
+    let all = model.channels();
+    let sel: Vec<_> = names
+        .iter()
+        .map(|n| all.iter().find(|c| c.name == *n).unwrap_or_else(|| panic!("no channel {n}")).clone())
+        .collect();
+    drop(model);
+    let mut rec = Record { channels: vec![Vec::new(); names.len()], energy: Vec::new() };
+    let mut out = vec![0.0; sel.len()];
+    let mut buf = Vec::new();
+    common::integrate(loaded, dt, |t, y, m| {
+        m.read_channels(t, y, &sel, &mut out, &mut buf);
+        for (c, v) in rec.channels.iter_mut().zip(&out) {
+            c.push(*v);
+        }
+        let e = m.energy(t, y);
+        rec.energy.push(e.kinetic + e.potential);
+    });
+    rec
+}
+
+/// Issue 16 "Show": the drive work equals the contact losses plus the change of the mechanical
+/// energy within 1 % over 3 ms (half a shaft revolution) from the Jones–Harris start, and the
+/// bearing's totals are the sums of its elements' signals.
+#[test]
+fn drive_power_equals_losses_plus_energy_change() {
+    let loaded = scene(&["simulation.duration=\"3 ms\"", "simulation.rtol=1e-8"]);
+    let names = [
+        "left.power.drive",
+        "left.power.loss",
+        "left.power.drive_torque",
+        "left.inner_race.power_loss",
+        "left.outer_race.power_loss",
+        "left.pockets.power_loss",
+        "left.land.power_loss",
+        "left.inner_race.drive_power",
+        "left.inner_race.friction_torque",
+        "left.inner_race.rolling_power",
+        "left.outer_race.rolling_power",
+        "shaft.spin_speed",
+    ];
+    let dt = 2e-6;
+    let r = record(&loaded, &names, dt);
+    let c = &r.channels;
+    for k in 0..c[0].len() {
+        let parts = c[3][k] + c[4][k] + c[5][k] + c[6][k];
+        assert!((c[1][k] - parts).abs() <= 1e-12 * parts.abs().max(1.0), "loss = Σ parts at sample {k}");
+        assert!(
+            (c[0][k] - c[7][k]).abs() <= 1e-12 * c[0][k].abs().max(1.0),
+            "outer-guided: drive via the race"
+        );
+        // the drive's torque (about the tilted spin axis) is near the balls' torque on the inner
+        // ring about x, reversed; its power is torque × Ω
+        assert!((c[2][k] + c[8][k]).abs() < 1e-2 * c[8][k].abs().max(1e-3), "drive torque at {k}");
+        assert!((c[0][k] - c[2][k] * c[11][k]).abs() < 1e-9 * c[0][k].abs().max(1e-3), "drive power at {k}");
+    }
+    let drive = simpson(&c[0], dt);
+    let loss = simpson(&c[1], dt);
+    let parts: Vec<f64> = (3..7).map(|i| simpson(&c[i], dt)).collect();
+    let de = r.energy.last().unwrap() - r.energy[0];
+    let t = dt * (c[0].len() - 1) as f64;
+    let residual = drive - loss - de;
+    let rolling = (simpson(&c[9], dt) + simpson(&c[10], dt)) / t;
+    eprintln!(
+        "measured over {:.1} ms: drive {:.5} J ({:.3} W mean), losses {:.5} J (inner race {:.5}, outer race {:.5}, pockets {:.5}, land {:.5}), ΔE {:.5} J, residual {:.3e} J = {:.3} % of the drive; rolling-resistance estimate {rolling:.2} W (not in the model's forces)",
+        t * 1e3,
+        drive,
+        drive / t,
+        loss,
+        parts[0],
+        parts[1],
+        parts[2],
+        parts[3],
+        de,
+        residual,
+        100.0 * residual / drive
+    );
+    assert!(drive > 0.0 && loss > 0.0, "the drive feeds a lossy bearing");
+    assert!(residual.abs() < 0.01 * drive, "energy balance misses by {:.3} %", 100.0 * residual / drive);
+}
