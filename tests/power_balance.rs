@@ -6,7 +6,8 @@
 
 mod common;
 
-use raceway_bearing as _;
+use raceway_bearing::component::bearings_in;
+use raceway_bearing::rating_life::{LifeSpec, bearing_life, contact_load_channels, run_reference_life};
 use raceway_core::scene::{LoadedScene, Override};
 
 const SCENE: &str = "scenes/bearing-axial-preload.toml";
@@ -120,4 +121,42 @@ fn drive_power_equals_losses_plus_energy_change() {
     );
     assert!(drive > 0.0 && loss > 0.0, "the drive feeds a lossy bearing");
     assert!(residual.abs() < 0.01 * drive, "energy balance misses by {:.3} %", 100.0 * residual / drive);
+}
+
+/// Issue 16 "Along a time run": the reference life from the run's recorded contact loads
+/// (`run_reference_life`) against the quasi-static one at the same operating point. Pure axial
+/// preload at 10000 rpm without gravity, from the Jones–Harris start: the balls' loads stay at
+/// their quasi-static values but for the dynamics' small fluctuation, so the lives agree within
+/// 0.5 % (measured 1.0012; the 2 % load tolerance of `dynamic_bearing.rs` would allow 6 %).
+#[test]
+fn run_life_at_steady_state_is_the_quasi_static_life() {
+    let loaded = scene(&[
+        "simulation.duration=\"3 ms\"",
+        "gravity.acceleration=[\"0 m/s^2\", \"0 m/s^2\", \"0 m/s^2\"]",
+    ]);
+    let b = &bearings_in(&loaded).unwrap()[0].component;
+    let g = b.geometry().unwrap();
+    let z = g.ball_count;
+    let (inner, outer) = contact_load_channels("left", z);
+    let names: Vec<&str> = inner.iter().chain(&outer).map(String::as_str).collect();
+    let r = record(&loaded, &names, 1e-5);
+    // after the first millisecond
+    let from = r.channels[0].len() / 3;
+    let hist: Vec<&[f64]> = r.channels.iter().map(|c| &c[from..]).collect();
+    let spec = LifeSpec::default();
+    let run = run_reference_life(&g, &hist[..z], &hist[z..], &spec).unwrap();
+    let w = 10000.0 * std::f64::consts::PI / 30.0;
+    let sol = b.jones_harris().unwrap().solve(&b.operating(w).unwrap()).unwrap();
+    let quasi = bearing_life(&g, &sol, &spec).unwrap().reference;
+    let ratio = run.life_mrev / quasi.life_mrev;
+    eprintln!(
+        "measured: run L10r {:.0} Mrev (Q_e inner {:.2} N, outer {:.2} N), quasi-static {:.0} Mrev ({:.2}, {:.2} N), ratio {ratio:.4}",
+        run.life_mrev,
+        run.inner.equivalent_load_n,
+        run.outer.equivalent_load_n,
+        quasi.life_mrev,
+        quasi.inner.equivalent_load_n,
+        quasi.outer.equivalent_load_n
+    );
+    assert!((ratio - 1.0).abs() < 0.005, "run/quasi-static life {ratio}");
 }

@@ -278,6 +278,26 @@ impl BallRaceContact {
     pub fn ring_load(&self) -> [f64; 6] {
         self.ring_load
     }
+
+    /// Sum the contacts' losses into the bearing's ledger with the drive's power through this
+    /// race, from the balls' torque on the ring about its spin axis and the drive's speed
+    /// ([`super::power`]). Kept out of `apply`'s body (cold bookkeeping).
+    #[inline(never)]
+    fn publish_power(&mut self, spin_torque: f64, drive_speed: f64) {
+        let (traction, damping) =
+            self.state.iter().fold((0.0, 0.0), |(t, d), s| (t + s.traction_power, d + s.damping_power));
+        self.drive_power = -spin_torque * drive_speed;
+        let ledger = &self.bearing.power;
+        if self.race == Race::Inner {
+            ledger.set(Slot::InnerTraction, traction);
+            ledger.set(Slot::InnerDamping, damping);
+            ledger.set(Slot::InnerDrive, self.drive_power);
+            ledger.set(Slot::InnerTorque, spin_torque);
+        } else {
+            ledger.set(Slot::OuterTraction, traction);
+            ledger.set(Slot::OuterDamping, damping);
+        }
+    }
 }
 
 #[typetag::serde(name = "ball_race_contact")]
@@ -371,24 +391,24 @@ impl ForceElement for BallRaceContact {
             // (w × e_t = −n, w × n = e_t, n × e_t = w, n × w = −e_t)
             let (mut s_t, mut s_w, mut s_q) = (0.0, 0.0, 0.0);
             let (mut m_n, mut m_t, mut m_w) = (0.0, 0.0, 0.0);
-            // Σ q_k μ_k·s_k: the strips' traction power (μ opposes slip: negative)
-            let mut slip_power = 0.0;
             for k in 0..b.mu.len() {
                 let q = load * b.weights[k];
                 let (x, z) = b.xz[k];
                 let [mt, mw] = b.mu[k];
-                let [ut, uw] = b.inputs[k].slip_velocity;
                 s_t += q * mt;
                 s_w += q * mw;
                 s_q += q;
                 m_n -= q * x * mt;
                 m_t -= q * (x + z * mw);
                 m_w += q * z * mt;
-                slip_power += q * (mt * ut + mw * uw);
             }
-            st.traction_power = -slip_power;
             let force = et * s_t + w * s_w - n * s_q;
             let torque = n * m_n + et * m_t + w * m_w;
+            // The strips' power on the relative motion, F·s_c + T·ω_rel (T about the ball centre;
+            // n·s_c = δ̇), is the traction's Σ q_k μ_k·s_k plus the normal force's −Q δ̇ (the
+            // normal strip loads' moment −Σ q_k x_k e_t vanishes: the strips are symmetric in x).
+            st.traction_power =
+                -(s_t * sc_t + s_w * sc_w + m_n * spin + m_t * wr_t + m_w * wr_w) + (s_q - load) * rate;
             loads.add(BodyRef::Rigid(bi), force, torque);
             ring_force -= force;
             // the strips' loads on the ring about its centre: −Σ (c + r_k − o) × f_k
@@ -397,20 +417,7 @@ impl ForceElement for BallRaceContact {
         loads.add(ring_frame.body, ring_force, ring_torque);
         self.ring_load =
             [ring_force.x, ring_force.y, ring_force.z, ring_torque.x, ring_torque.y, ring_torque.z];
-        let (traction, damping) =
-            self.state.iter().fold((0.0, 0.0), |(t, d), s| (t + s.traction_power, d + s.damping_power));
-        let spin_torque = ring_torque.dot(&axis);
-        self.drive_power = -spin_torque * drive_speed(ctx, ring_frame.body);
-        let ledger = &self.bearing.power;
-        if b.inner {
-            ledger.set(Slot::InnerTraction, traction);
-            ledger.set(Slot::InnerDamping, damping);
-            ledger.set(Slot::InnerDrive, self.drive_power);
-            ledger.set(Slot::InnerTorque, spin_torque);
-        } else {
-            ledger.set(Slot::OuterTraction, traction);
-            ledger.set(Slot::OuterDamping, damping);
-        }
+        self.publish_power(ring_torque.dot(&axis), drive_speed(ctx, ring_frame.body));
     }
 
     /// Σ 0.4 K(α) δ^2.5 over loaded balls (the Hertz potential at the current contact angle).
