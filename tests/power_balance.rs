@@ -87,16 +87,14 @@ fn drive_power_equals_losses_plus_energy_change() {
     let r = record(&loaded, &names, dt);
     let c = &r.channels;
     for k in 0..c[0].len() {
-        let parts = c[3][k] + c[4][k] + c[5][k] + c[6][k];
-        assert!((c[1][k] - parts).abs() <= 1e-12 * parts.abs().max(1.0), "loss = Σ parts at sample {k}");
-        assert!(
-            (c[0][k] - c[7][k]).abs() <= 1e-12 * c[0][k].abs().max(1.0),
-            "outer-guided: drive via the race"
-        );
+        let v: Vec<f64> = c.iter().map(|ch| ch[k]).collect();
+        let parts = v[3] + v[4] + v[5] + v[6];
+        assert!((v[1] - parts).abs() <= 1e-12 * parts.abs().max(1.0), "loss = Σ parts at sample {k}");
+        assert!((v[0] - v[7]).abs() <= 1e-12 * v[0].abs().max(1.0), "outer-guided: drive via the race");
         // the drive's torque (about the tilted spin axis) is near the balls' torque on the inner
         // ring about x, reversed; its power is torque × Ω
-        assert!((c[2][k] + c[8][k]).abs() < 1e-2 * c[8][k].abs().max(1e-3), "drive torque at {k}");
-        assert!((c[0][k] - c[2][k] * c[11][k]).abs() < 1e-9 * c[0][k].abs().max(1e-3), "drive power at {k}");
+        assert!((v[2] + v[8]).abs() < 1e-2 * v[8].abs().max(1e-3), "drive torque at {k}");
+        assert!((v[0] - v[2] * v[11]).abs() < 1e-9 * v[0].abs().max(1e-3), "drive power at {k}");
     }
     let drive = simpson(&c[0], dt);
     let loss = simpson(&c[1], dt);

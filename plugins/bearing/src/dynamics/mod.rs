@@ -259,8 +259,9 @@ pub struct PreparedDynamics {
     /// The `dynamics` table, resolved: `preload` is None, `preload_shift` the bearing's shift,
     /// `traction` reads the bearing's lubricant where its own table leaves it out.
     pub spec: DynamicsSpec,
-    /// The elements' power parts of their last evaluation ([`power`]).
-    pub(crate) power: power::PowerLedger,
+    /// The elements' power parts of their last evaluation ([`power`]); behind a pointer, so that
+    /// the prepared bearing itself holds no interior mutability.
+    pub(crate) power: Arc<power::PowerLedger>,
 }
 
 impl PreparedDynamics {
@@ -275,7 +276,7 @@ impl PreparedDynamics {
         if let Some(law) = spec.traction.for_lubricant(&lubricant) {
             spec.traction = law;
         }
-        PreparedDynamics { bearing, spec, power: power::PowerLedger::default() }
+        PreparedDynamics { bearing, spec, power: Arc::default() }
     }
 
     /// The checked geometry.
