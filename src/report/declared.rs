@@ -232,10 +232,9 @@ impl Report<'_> {
         let mut means = Vec::new();
         for ((g, m), col) in recorded.iter().zip(COLOURS.iter().cycle()) {
             let Some(first) = m.first() else { continue };
-            chart = chart.series(
-                Series::line(&format!("{}, {} 0", g.legend, g.member), t_ms.clone(), scale(&first.values))
-                    .color(*col),
-            );
+            let legend =
+                if g.channels.len() > 1 { format!("{}, {} 0", g.legend, g.member) } else { g.legend.clone() };
+            chart = chart.series(Series::line(&legend, t_ms.clone(), scale(&first.values)).color(*col));
             if with_envelope && m.len() > 1 {
                 let (lo, hi) = envelope(m);
                 chart = chart
@@ -259,8 +258,11 @@ impl Report<'_> {
             }
         }
         if !means.is_empty() {
-            let member = groups.first().map_or("", |g| g.member.as_str());
-            part.notes.push(format!("mean {y_label} over the {member}s and time: {}", means.join(", ")));
+            let over = match groups.first().map_or("", |g| g.member.as_str()) {
+                "" => "time".to_string(),
+                member => format!("the {member}s and time"),
+            };
+            part.notes.push(format!("mean {y_label} over {over}: {}", means.join(", ")));
         }
         part.charts.push(chart);
     }

@@ -1,8 +1,9 @@
 //! What a rolling-element bearing declares to the front end ([`raceway_core::model::Declarations`]):
 //! its signal groups and the report sections drawn from them. The dynamic model (elements and
 //! cage as bodies) declares the per-element race signals, the cage-land signals and the
-//! outer-race force; the spring declares its force on the node. The roller bearing calls the
-//! same functions with `roller` as the member noun.
+//! outer-race force, and the power loss and drive (`<bearing>.power`); the spring declares its
+//! force on the node. The roller bearing uses [`force_spectrum`], [`per_element`] and
+//! [`cage_speed`] for its own sections.
 
 use raceway_core::model::{Declarations, Limit, Per, Reference, SectionDecl, SectionItem, SignalGroup};
 
@@ -20,6 +21,85 @@ pub fn force_spectrum(d: &mut Declarations, channel: String, what: &str) {
         title: "Spectrum of the bearing force".into(),
         caption: format!("{what}, y component"),
         items: vec![SectionItem::Spectrum { group: "force_y".into() }],
+    });
+}
+
+/// A group of one signal per rolling element, `NAME.<race>_race.<member><j>.<sig>`.
+#[allow(clippy::too_many_arguments)]
+pub fn per_element(
+    d: &mut Declarations,
+    id: &str,
+    label: &str,
+    legend: &str,
+    unit: &str,
+    member: &str,
+    count: usize,
+    element: &str,
+    sig: &str,
+) {
+    let n = d.name.clone();
+    let channels = (0..count).map(|j| format!("{n}.{element}.{member}{j}.{sig}")).collect();
+    d.add_group(SignalGroup::new(id, label, legend, unit, Per::Element, member, channels));
+}
+
+/// The cage-speed group `cage_speed` of the channel `channel` and the `cage` section's
+/// deviation panel, with the cage speed per shaft speed of the kinematics as reference.
+pub fn cage_speed(channel: String, ratio: Option<(f64, String)>) -> (SignalGroup, SectionItem) {
+    (
+        SignalGroup::new("cage_speed", "cage speed", "cage speed", "rad/s", Per::Cage, "cage", vec![channel]),
+        SectionItem::Deviation {
+            title: "cage speed".into(),
+            group: "cage_speed".into(),
+            reference: ratio.map(|(r, label)| Reference { per_shaft_speed: r, label }),
+        },
+    )
+}
+
+/// The `power` section of a dynamic ball bearing: drive and loss (`<bearing>.power`) and the
+/// loss by mechanism, against time.
+fn power(d: &mut Declarations) {
+    let n = d.name.clone();
+    let parts = [
+        ("drive", "drive power", "drive"),
+        ("loss", "power loss", "loss"),
+        ("race_traction", "race traction loss", "race traction"),
+        ("race_damping", "race contact damping loss", "race damping"),
+        ("pockets", "ball–pocket loss", "pockets"),
+        ("land", "cage-land loss", "land"),
+    ];
+    for (sig, label, legend) in parts {
+        d.add_group(SignalGroup::new(
+            &format!("power_{sig}"),
+            label,
+            legend,
+            "W",
+            Per::Component,
+            "",
+            vec![format!("{n}.power.{sig}")],
+        ));
+    }
+    let ids = |s: &[&str]| s.iter().map(|x| format!("power_{x}")).collect::<Vec<_>>();
+    d.sections.push(SectionDecl {
+        id: "power".into(),
+        title: "Power loss and drive".into(),
+        caption: "the power the shaft's prescribed spin gives the bearing (drive) and what its contacts dissipate (loss), and the loss by mechanism; the EHL rolling resistance is not a force of the dynamic model and not in the loss (docs/life-friction.md).".into(),
+        items: vec![
+            SectionItem::Traces {
+                title: "drive and loss".into(),
+                y_label: "power".into(),
+                groups: ids(&["drive", "loss"]),
+                envelope: false,
+                mean_in_caption: true,
+            },
+            SectionItem::Traces {
+                title: "loss by mechanism".into(),
+                y_label: "power".into(),
+                groups: ids(&["race_traction", "race_damping", "pockets", "land"]),
+                envelope: false,
+                mean_in_caption: true,
+            },
+            SectionItem::Stats { groups: ids(&["drive", "loss", "race_traction", "race_damping", "pockets", "land"]) },
+        ],
     });
 }
 
@@ -42,30 +122,12 @@ pub struct DynamicDeclaration<'a> {
 pub fn dynamic(d: &mut Declarations, spec: &DynamicDeclaration) {
     let n = d.name.clone();
     let m = spec.member;
-    let per = |race: &str, sig: &str| -> Vec<String> {
-        (0..spec.count).map(|j| format!("{n}.{race}_race.{m}{j}.{sig}")).collect()
-    };
-    for race in ["inner", "outer"] {
-        d.add_group(SignalGroup::new(
-            &format!("{race}_contact_angle"),
-            &format!("{race} race contact angle"),
-            race,
-            "rad",
-            Per::Element,
-            m,
-            per(race, "contact_angle"),
-        ));
-    }
-    for race in ["inner", "outer"] {
-        d.add_group(SignalGroup::new(
-            &format!("{race}_slip_speed"),
-            &format!("{race} race slip speed"),
-            race,
-            "m/s",
-            Per::Element,
-            m,
-            per(race, "slip_speed"),
-        ));
+    for (sig, what, unit) in [("contact_angle", "contact angle", "rad"), ("slip_speed", "slip speed", "m/s")]
+    {
+        for race in ["inner", "outer"] {
+            let (id, label) = (format!("{race}_{sig}"), format!("{race} race {what}"));
+            per_element(d, &id, &label, race, unit, m, spec.count, &format!("{race}_race"), sig);
+        }
     }
     force_spectrum(d, format!("{n}.outer_race.force.y"), "outer-race force");
     let groups = |ids: &[&str]| ids.iter().map(|s| s.to_string()).collect::<Vec<_>>();
@@ -109,7 +171,8 @@ pub fn dynamic(d: &mut Declarations, spec: &DynamicDeclaration) {
     };
     d.add_group(one("cage_y", "cage centre y", "y", "m", "cage_centre.y"));
     d.add_group(one("cage_z", "cage centre z", "z", "m", "cage_centre.z"));
-    d.add_group(one("cage_speed", "cage speed", "cage speed", "rad/s", "cage_speed"));
+    let (speed_group, deviation) = cage_speed(format!("{n}.land.cage_speed"), spec.cage_ratio.clone());
+    d.add_group(speed_group);
     d.add_group(one("eccentricity", "land eccentricity ratio", "eccentricity", "1", "eccentricity_ratio"));
     d.sections.push(SectionDecl {
         id: "cage".into(),
@@ -122,14 +185,11 @@ pub fn dynamic(d: &mut Declarations, spec: &DynamicDeclaration) {
                 z: "cage_z".into(),
                 limit: spec.guide_radius.map(|r| Limit { radius: r, label: "radial guide clearance".into() }),
             },
-            SectionItem::Deviation {
-                title: "cage speed".into(),
-                group: "cage_speed".into(),
-                reference: spec.cage_ratio.clone().map(|(r, label)| Reference { per_shaft_speed: r, label }),
-            },
+            deviation,
             SectionItem::Largest { group: "eccentricity".into() },
         ],
     });
+    power(d);
 }
 
 fn capitalised(s: &str) -> String {
@@ -155,10 +215,11 @@ mod tests {
             },
         );
         let ids: Vec<&str> = d.sections.iter().map(|s| s.id.as_str()).collect();
-        assert_eq!(ids, ["bearing-force-spectrum", "balls", "cage"]);
+        assert_eq!(ids, ["bearing-force-spectrum", "balls", "cage", "power"]);
         assert_eq!(d.group("outer_slip_speed").unwrap().channels[2], "left.outer_race.ball2.slip_speed");
         assert_eq!(d.group("cage_speed").unwrap().channels, ["left.land.cage_speed"]);
         assert_eq!(d.group("force_y").unwrap().channels, ["left.outer_race.force.y"]);
+        assert_eq!(d.group("power_loss").unwrap().channels, ["left.power.loss"]);
         // every group a section names exists
         for s in &d.sections {
             for item in &s.items {

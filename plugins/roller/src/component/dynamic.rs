@@ -16,14 +16,14 @@ use crate::dynamics::flange::RollerFlangeContact;
 use crate::dynamics::pocket::RollerPocketContact;
 use crate::dynamics::race::RollerRaceContact;
 use crate::dynamics::{PreparedRollerDynamics, RollerBodies};
-use raceway_bearing::component::{RingMount, add_inner_ring};
+use raceway_bearing::component::{RingMount, add_inner_ring, declare};
 use raceway_bearing::dynamics::RingFrame;
 use raceway_bearing::dynamics::race::Race;
 use raceway_bearing::quasistatic::{Operating, RingDof};
 use raceway_core::body::RigidBody;
 use raceway_core::fem::material::Material;
 use raceway_core::math::{Mat3, Quat, Vec3};
-use raceway_core::model::{BodyRef, BuildError, ModelBuilder};
+use raceway_core::model::{BodyRef, BuildError, Declarations, ModelBuilder, SectionDecl, SectionItem};
 use raceway_tribology::hertz::effective_modulus;
 use std::sync::Arc;
 
@@ -150,6 +150,58 @@ impl RollerBearingComponent {
             e_cage,
         )?));
         b.add_element(Box::new(RollerDrag::new(format!("{n}.drag"), p.clone(), bodies)?));
+        b.declare(self.dynamic_declarations(node_name, g.roller_count, g.roller_diameter / g.pitch_diameter));
         Ok(())
+    }
+
+    /// The dynamic bearing's signal groups and report sections: the outer-race force spectrum,
+    /// the rollers' loads, slip, tilt and skew against time, and the cage speed.
+    fn dynamic_declarations(&self, node: &str, z: usize, gamma: f64) -> Declarations {
+        let mut d = Declarations::new(self.name.clone(), "cylindrical_roller_bearing");
+        d.body = declare::body_of(node);
+        declare::force_spectrum(&mut d, format!("{}.outer_race.force.y", self.name), "outer-race force");
+        for (id, label, legend, unit, race, sig) in [
+            ("inner_load", "inner race roller load", "inner", "N", "inner_race", "load"),
+            ("outer_load", "outer race roller load", "outer", "N", "outer_race", "load"),
+            ("inner_slip", "inner race slip speed", "inner", "m/s", "inner_race", "slip_speed"),
+            ("outer_slip", "outer race slip speed", "outer", "m/s", "outer_race", "slip_speed"),
+            ("tilt", "roller tilt at the inner race", "tilt", "rad", "inner_race", "tilt"),
+            ("skew", "roller skew at the inner race", "skew", "rad", "inner_race", "skew"),
+        ] {
+            declare::per_element(&mut d, id, label, legend, unit, "roller", z, race, sig);
+        }
+        let traces = |title: &str, y_label: &str, groups: &[&str], mean: bool| SectionItem::Traces {
+            title: title.into(),
+            y_label: y_label.into(),
+            groups: groups.iter().map(|g| g.to_string()).collect(),
+            envelope: true,
+            mean_in_caption: mean,
+        };
+        d.sections.push(SectionDecl {
+            id: "rollers".into(),
+            title: "Roller loads, sliding, tilt and skew".into(),
+            caption: "loads (inner and outer race), slip speeds, tilt and skew of roller 0, dashed: the envelope over the rollers.".into(),
+            items: vec![
+                traces("roller loads", "load", &["inner_load", "outer_load"], false),
+                traces("sliding (slip) speed", "slip speed", &["inner_slip", "outer_slip"], false),
+                traces("tilt and skew", "angle", &["tilt", "skew"], true),
+                SectionItem::Stats {
+                    groups: ["inner_load", "outer_load", "inner_slip", "outer_slip", "tilt", "skew"]
+                        .map(String::from)
+                        .to_vec(),
+                },
+            ],
+        });
+        // the cage's kinematic speed per shaft speed, pure rolling, outer ring fixed: (1 − D/d_m)/2
+        let ratio = Some((0.5 * (1.0 - gamma), "kinematic".to_string()));
+        let (group, deviation) = declare::cage_speed(format!("{}.pockets.cage_speed", self.name), ratio);
+        d.add_group(group);
+        d.sections.push(SectionDecl {
+            id: "cage".into(),
+            title: "Cage orbit and speed".into(),
+            caption: "cage speed minus its mean.".into(),
+            items: vec![deviation],
+        });
+        d
     }
 }
