@@ -54,10 +54,13 @@ fn right_bearing() -> BearingGeometry {
         pitch_diameter: Length::si(70.004e-3),
         contact_angle: Some(Angle::si(15f64.to_radians())),
         diametral_clearance: None,
+        radial_clearance: None,
         inner_conformity: 0.52,
         outer_conformity: 0.53,
         inner_race_clearance: None,
         outer_race_clearance: None,
+        inner_shoulder_diameter: None,
+        outer_shoulder_diameter: None,
     };
     BearingGeometry::new(&spec, None, None, None, None, HertzMethod::Exact).expect("geometry")
 }

@@ -352,3 +352,116 @@ fn spring_and_position_rear_preloads_give_the_axial_modes_their_stiffnesses_pred
     // regression values (12000 rpm)
     assert!((f[0] - 360.69).abs() < 0.05 && (f_p[0] - 471.50).abs() < 0.05, "{f:?} {f_p:?}");
 }
+
+/// `raceway static --json`'s bearing states: each bearing's Jones–Harris state at the ring
+/// displacement of the system solution (front set on ground: the node's displacement; rear:
+/// relative to its sleeve) and the warnings. At rest the states carry the system's axial loads
+/// (spring and Jones–Harris agree to 1 %: the spring's K_n is taken at the free angle); at 18000
+/// rpm the spring bearings' system solution has no ball inertia, so Jones–Harris at the same
+/// displacements finds the centrifugal growth of the clamped preloads: the front pair's 300 N
+/// position preload beyond 2× is flagged.
+#[test]
+fn static_gives_each_bearing_its_state_at_the_system_solution_and_warns() {
+    let scene = spindle();
+    let axial = |states: &[(String, serde_json::Value)], n: &str| {
+        let j = &states.iter().find(|(m, _)| m == n).unwrap().1;
+        j["balls"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| {
+                b["load_inner_n"].as_f64().unwrap()
+                    * b["contact_angle_inner_deg"].as_f64().unwrap().to_radians().sin()
+            })
+            .sum::<f64>()
+    };
+    let r0 = raceway::cli::analyses::static_result(&scene, "0rpm").unwrap();
+    let (s0, w0) = raceway::cli::system_states::bearing_states(&scene, &r0).unwrap();
+    assert!(w0.is_empty(), "{w0:?}");
+    for b in &r0.bearings {
+        let jh = axial(&s0, &b.name);
+        eprintln!(
+            "measured: at rest {}: system F_x {:.2} N, Jones–Harris at its displacement {jh:.2} N",
+            b.name, b.force_n[0]
+        );
+        assert!((jh / b.force_n[0].abs() - 1.0).abs() < 0.01, "{} {jh}", b.name);
+    }
+    let r = raceway::cli::analyses::static_result(&scene, "18000rpm").unwrap();
+    let (states, warnings) = raceway::cli::system_states::bearing_states(&scene, &r).unwrap();
+    let names: Vec<_> = states.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["front_1", "front_2", "rear"]);
+    let state = |n: &str| &states.iter().find(|(m, _)| m == n).unwrap().1;
+    let node = |label: &str| r.displacement[r.nodes.iter().position(|n| n == label).unwrap()];
+    let q = &state("front_1")["ring_displacement"];
+    assert!((q["axial_m"].as_f64().unwrap() - node("rotor.n0")[0]).abs() < 1e-15);
+    assert!((q["radial_z_m"].as_f64().unwrap() - node("rotor.n0")[2]).abs() < 1e-15);
+    let sleeve = r.bodies.iter().find(|b| b.name == "sleeve").unwrap().displacement;
+    let rq = &state("rear")["ring_displacement"];
+    assert!((rq["axial_m"].as_f64().unwrap() - (node("rotor.n9")[0] - sleeve[0])).abs() < 1e-15);
+    let (a1, a2, ar) = (axial(&states, "front_1"), axial(&states, "front_2"), axial(&states, "rear"));
+    eprintln!(
+        "measured: axial loads at 18000 rpm: front_1 {a1:.1} N, front_2 {a2:.1} N, rear {ar:.1} N; warnings {warnings:#?}"
+    );
+    assert!(
+        warnings.iter().any(|w| w.starts_with("bearing `front_1`: its position preload of 300 N has grown")),
+        "{warnings:?}"
+    );
+    assert!(
+        warnings.iter().any(|w| w.starts_with("bearing `front_2`: its position preload of 300 N has grown")),
+        "{warnings:?}"
+    );
+    // regression (Jones–Harris at the solution's displacements)
+    for (v, want) in [(a1, 767.7), (a2, 1024.5), (ar, 884.0)] {
+        assert!((v - want).abs() < 0.1, "{v} vs {want}");
+    }
+    let v = raceway::cli::system_states::static_json(&r, &states, &warnings).unwrap();
+    assert_eq!(v["bearings"][2]["quasistatic"]["name"], "rear");
+    assert_eq!(v["warnings"].as_array().unwrap().len(), warnings.len());
+}
+
+/// The tandem mistake between separate bearings: both thrust +x, one preloaded, nothing else on
+/// the shaft: a clear error naming both, for the analyses and for a run (no blow-up); turning
+/// one round (or a deep-groove partner) is accepted.
+#[test]
+fn separate_bearings_all_thrusting_one_way_with_a_preload_are_a_clear_error() {
+    let scene = |second_direction: &str| {
+        format!(
+            r#"
+[simulation]
+duration = "1 ms"
+
+[[component]]
+type = "shaft"
+name = "rotor"
+material = "steel"
+speed = "6000 rpm"
+segments = [{{ length = "300 mm", outer_diameter = "40 mm", elements = 3 }}]
+
+[[component]]
+type = "angular_contact_ball_bearing"
+name = "a"
+node = "rotor.n0"
+preload = "300 N"
+geometry = {{ ball_count = 12, ball_diameter = "12.3 mm", pitch_diameter = "65.004 mm", contact_angle = "15 deg", inner_conformity = 0.52, outer_conformity = 0.53 }}
+
+[[component]]
+type = "angular_contact_ball_bearing"
+name = "b"
+node = "rotor.n3"
+thrust_direction = "{second_direction}"
+geometry = {{ ball_count = 12, ball_diameter = "12.3 mm", pitch_diameter = "65.004 mm", contact_angle = "15 deg", inner_conformity = 0.52, outer_conformity = 0.53 }}
+"#
+        )
+    };
+    let bad = common::load(&scene("+x"));
+    for err in [bad.build_for_analysis().unwrap_err().to_string(), bad.build().unwrap_err().to_string()] {
+        assert!(err.contains("component[1].preload"), "{err}");
+        assert!(
+            err.contains("every ball bearing on shaft `rotor` (`a`, `b`) carries thrust towards +x only"),
+            "{err}"
+        );
+        assert!(err.contains("thrust_direction = \"-x\""), "{err}");
+    }
+    let good = common::load(&scene("-x"));
+    good.build_for_analysis().unwrap();
+}

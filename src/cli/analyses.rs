@@ -249,9 +249,15 @@ pub fn static_result(loaded: &LoadedScene, speed: &str) -> Result<StaticResult> 
 
 /// `raceway static`.
 pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &[String]) -> Result<()> {
-    let r = static_result(&load_scene(scene, set)?, speed)?;
+    let loaded = load_scene(scene, set)?;
+    let r = static_result(&loaded, speed)?;
+    let (states, warnings) = super::system_states::bearing_states(&loaded, &r)?;
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
     if json {
-        println!("{}", serde_json::to_string_pretty(&r)?);
+        let v = super::system_states::static_json(&r, &states, &warnings)?;
+        println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!(
             "{:>12}  {:>10}  {:>12}  {:>12}  {:>12}",

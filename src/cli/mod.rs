@@ -8,6 +8,7 @@ pub mod quasistatic;
 pub mod report;
 pub mod signals;
 pub mod sweep;
+pub mod system_states;
 
 use anyhow::{Context as _, Result, bail};
 use clap::{Parser, Subcommand};

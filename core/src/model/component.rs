@@ -26,4 +26,11 @@ pub trait Component: Send + Sync + Debug {
     ) -> Option<Result<OperatingReport, BuildError>> {
         None
     }
+
+    /// A check of the component against the whole scene (`scene`: its table after overrides),
+    /// made after every component and element is built: e.g. a bearing preloaded against nothing
+    /// on its shaft. An error's key is relative to the component's table. Default: none.
+    fn check_scene(&self, _scene: &toml::Table) -> Result<(), BuildError> {
+        Ok(())
+    }
 }

@@ -16,6 +16,12 @@ pub struct OperatingRequest<'a> {
     /// The speed (rad/s) at t = 0 of a spinning node named as in the scene (`rotor.n3`), or
     /// `None` for a node that does not spin or does not exist. Asking may build the model.
     pub node_speed: &'a dyn Fn(&str) -> Option<f64>,
+    /// At a system solution (`raceway static`): the displacement (u_x, u_y, u_z, θ_y, θ_z) there
+    /// of a node named as in the scene (`rotor.n3`) or of a rigid body (`sleeve`: its centre of
+    /// mass and small rotation from its scene pose); None for a name that is neither. `None`
+    /// when the request is not at a system solution: each component solves its own operating
+    /// point alone.
+    pub solution: Option<&'a dyn Fn(&str) -> Option<[f64; 5]>>,
 }
 
 impl OperatingRequest<'_> {

@@ -599,6 +599,9 @@ impl LoadedScene {
             })?;
             b.add_element(e);
         }
+        for (i, c) in self.scene.components.iter().enumerate() {
+            c.check_scene(&self.table).map_err(|e| self.build_error(e.within(&format!("component[{i}]"))))?;
+        }
         Ok(())
     }
 

@@ -17,13 +17,25 @@ impl LoadedScene {
         traction: bool,
         only: Option<&str>,
     ) -> Result<Vec<OperatingReport>, SceneError> {
+        self.operating_points_at(speed, traction, only, None)
+    }
+
+    /// [`Self::operating_points`] at a system solution: `solution` gives the displacement of a
+    /// node or rigid body there ([`OperatingRequest::solution`]).
+    pub fn operating_points_at(
+        &self,
+        speed: Option<f64>,
+        traction: bool,
+        only: Option<&str>,
+        solution: Option<&dyn Fn(&str) -> Option<[f64; 5]>>,
+    ) -> Result<Vec<OperatingReport>, SceneError> {
         let model: OnceCell<Result<Model, SceneError>> = OnceCell::new();
         let node_speed = |node: &str| -> Option<f64> {
             let m = model.get_or_init(|| self.build()).as_ref().ok()?;
             let p = m.structure.speed_of(m.structure.find(node)?)?;
             Some(m.structure.speeds[p].at(0.0).speed)
         };
-        let request = OperatingRequest { speed, traction, node_speed: &node_speed };
+        let request = OperatingRequest { speed, traction, node_speed: &node_speed, solution };
         let mut out = Vec::new();
         for (i, c) in self.scene.components.iter().enumerate() {
             if only.is_some() && c.name() != only {

@@ -14,6 +14,7 @@
 //! - characteristic frequencies (§7): cage f_c = (f_s/2)(1 − γ), VC = BPFO = Z f_c,
 //!   BPFI = (Z f_s/2)(1 + γ), ball spin BSF = (d_m/2D) f_s (1 − γ²), γ = D cos α/d_m.
 
+use crate::deep_groove::DeepGroove;
 use raceway_core::fem::material::{Material, MaterialSpec};
 use raceway_core::units::{Angle, Length};
 use raceway_tribology::hertz::{HertzMethod, PointContact, effective_modulus};
@@ -50,6 +51,12 @@ pub struct GeometrySpec {
     /// Diametral clearance P_d, giving cos α0 = 1 − P_d/(2A0) (give this or `contact_angle`).
     #[serde(default)]
     pub diametral_clearance: Option<Length>,
+    /// Diametral radial clearance P_d of a **deep-groove** bearing ([`crate::deep_groove`]):
+    /// grooves full on both sides, thrust carried either way, the free contact angle
+    /// cos α0 = 1 − P_d/(2A0) reached after the axial play (instead of `contact_angle` or
+    /// `diametral_clearance`, and without race clearances).
+    #[serde(default)]
+    pub radial_clearance: Option<Length>,
     /// Inner groove conformity f_i = r_i/D (> 0.5).
     pub inner_conformity: f64,
     /// Outer groove conformity f_o = r_o/D (> 0.5).
@@ -60,6 +67,13 @@ pub struct GeometrySpec {
     /// Gap between ball and outer race along the contact line at zero load, default 0.
     #[serde(default)]
     pub outer_race_clearance: Option<Length>,
+    /// Inner ring's shoulder (land) diameter beside the groove, for the truncation check of the
+    /// contact ellipse at a system solution (optional).
+    #[serde(default)]
+    pub inner_shoulder_diameter: Option<Length>,
+    /// Outer ring's shoulder (land) diameter beside the groove (optional, as the inner one).
+    #[serde(default)]
+    pub outer_shoulder_diameter: Option<Length>,
 }
 
 /// The cage (all clearances diametral, notes §9 item 4).
@@ -148,8 +162,13 @@ pub struct BearingGeometry {
     pub inner_conformity: f64,
     /// Outer conformity f_o.
     pub outer_conformity: f64,
-    /// Free contact angle α0 (rad).
+    /// Free contact angle α0 (rad) of an angular-contact bearing: the angle of the groove-centre
+    /// line at zero displacement. A deep-groove bearing's is 0 (its groove centres face each
+    /// other radially); its clearance angle is in `deep_groove`.
     pub free_contact_angle: f64,
+    /// Present for a deep-groove bearing (`radial_clearance`): its clearance, free contact angle
+    /// from the clearance and axial play; the race clearances hold P_d/2.
+    pub deep_groove: Option<DeepGroove>,
     /// Curvature-centre distance A0 = (f_i + f_o − 1) D (m).
     pub centre_distance: f64,
     /// Per-race clearances along the contact line (c_i, c_o) (m).
@@ -174,6 +193,8 @@ pub struct BearingGeometry {
     pub lubricant: LubricantSpec,
     /// Hertz method used for the contact constants.
     pub hertz: HertzMethod,
+    /// Shoulder diameters (inner ring, outer ring) if given (m).
+    pub shoulders: (Option<f64>, Option<f64>),
     inner_table: [f64; TABLE_NODES],
     outer_table: [f64; TABLE_NODES],
 }
@@ -239,7 +260,7 @@ impl BearingGeometry {
         hertz: HertzMethod,
     ) -> Result<Self, GeometryError> {
         let z = spec.ball_count;
-        let (d, dm) = check_element_ring("ball", z, spec.ball_diameter.value(), spec.pitch_diameter.value())?;
+        let (d, _) = check_element_ring("ball", z, spec.ball_diameter.value(), spec.pitch_diameter.value())?;
         let (fi, fo) = (spec.inner_conformity, spec.outer_conformity);
         for (key, f) in [("geometry.inner_conformity", fi), ("geometry.outer_conformity", fo)] {
             if !(f > 0.5 && f.is_finite()) {
@@ -255,6 +276,9 @@ impl BearingGeometry {
             }
         }
         let a0 = (fi + fo - 1.0) * d;
+        if spec.radial_clearance.is_some() {
+            return Self::deep_groove(spec, cage, ball_material, race_material, lubricant, hertz);
+        }
         let alpha0 = match (spec.contact_angle, spec.diametral_clearance) {
             (Some(a), None) => {
                 let a = a.value();
@@ -289,6 +313,66 @@ impl BearingGeometry {
         };
         let ci = spec.inner_race_clearance.map_or(0.0, |c| c.value());
         let co = spec.outer_race_clearance.map_or(0.0, |c| c.value());
+        Self::derive(spec, (alpha0, None), (ci, co), cage, ball_material, race_material, lubricant, hertz)
+    }
+
+    /// A deep-groove bearing ([`crate::deep_groove`]): nominal angle 0, the race clearances
+    /// holding P_d/2.
+    fn deep_groove(
+        spec: &GeometrySpec,
+        cage: Option<&CageSpec>,
+        ball_material: Option<&MaterialSpec>,
+        race_material: Option<&MaterialSpec>,
+        lubricant: Option<LubricantSpec>,
+        hertz: HertzMethod,
+    ) -> Result<Self, GeometryError> {
+        let others = [
+            ("geometry.contact_angle", spec.contact_angle.is_some()),
+            ("geometry.diametral_clearance", spec.diametral_clearance.is_some()),
+            ("geometry.inner_race_clearance", spec.inner_race_clearance.is_some()),
+            ("geometry.outer_race_clearance", spec.outer_race_clearance.is_some()),
+        ];
+        if let Some((key, _)) = others.iter().find(|(_, given)| *given) {
+            return Err(err(
+                key,
+                "a deep-groove bearing (`radial_clearance`) takes its free contact angle from the clearance: \
+                 give `radial_clearance` alone",
+            ));
+        }
+        let d = spec.ball_diameter.value();
+        let (fi, fo) = (spec.inner_conformity, spec.outer_conformity);
+        let pd = spec.radial_clearance.map_or(0.0, |c| c.value());
+        let (groove, clearance) = DeepGroove::new(pd, (fi + fo - 1.0) * d, (fi - 0.5) * d, (fo - 0.5) * d)
+            .map_err(|m| err("geometry.radial_clearance", m))?;
+        Self::derive(
+            spec,
+            (0.0, Some(groove)),
+            clearance,
+            cage,
+            ball_material,
+            race_material,
+            lubricant,
+            hertz,
+        )
+    }
+
+    /// The checks and derived quantities shared by both kinds, given the nominal angle (and the
+    /// deep groove) and the race clearances.
+    #[allow(clippy::too_many_arguments)]
+    fn derive(
+        spec: &GeometrySpec,
+        (alpha0, deep_groove): (f64, Option<DeepGroove>),
+        (ci, co): (f64, f64),
+        cage: Option<&CageSpec>,
+        ball_material: Option<&MaterialSpec>,
+        race_material: Option<&MaterialSpec>,
+        lubricant: Option<LubricantSpec>,
+        hertz: HertzMethod,
+    ) -> Result<Self, GeometryError> {
+        let z = spec.ball_count;
+        let (d, dm) = check_element_ring("ball", z, spec.ball_diameter.value(), spec.pitch_diameter.value())?;
+        let (fi, fo) = (spec.inner_conformity, spec.outer_conformity);
+        let a0 = (fi + fo - 1.0) * d;
         for (key, c, f) in
             [("geometry.inner_race_clearance", ci, fi), ("geometry.outer_race_clearance", co, fo)]
         {
@@ -333,6 +417,7 @@ impl BearingGeometry {
             inner_conformity: fi,
             outer_conformity: fo,
             free_contact_angle: alpha0,
+            deep_groove,
             centre_distance: a0,
             race_clearance: (ci, co),
             inner_groove_radius: 0.5 * dm + (fi - 0.5) * d * alpha0.cos(),
@@ -345,9 +430,24 @@ impl BearingGeometry {
             cage,
             lubricant,
             hertz,
+            shoulders: (
+                spec.inner_shoulder_diameter.map(|v| v.value()),
+                spec.outer_shoulder_diameter.map(|v| v.value()),
+            ),
             inner_table: [0.0; TABLE_NODES],
             outer_table: [0.0; TABLE_NODES],
         };
+        for (inner, key) in
+            [(true, "geometry.inner_shoulder_diameter"), (false, "geometry.outer_shoulder_diameter")]
+        {
+            let given = if inner { g.shoulders.0 } else { g.shoulders.1 };
+            if given.is_some() && g.shoulder_edge_angle(inner).is_none() {
+                return Err(err(
+                    key,
+                    "the shoulder must meet the groove: between the groove's bottom and its curvature centre's radius",
+                ));
+            }
+        }
         for n in 0..TABLE_NODES {
             let c = n as f64 / (TABLE_NODES - 1) as f64;
             g.inner_table[n] = g.contact(true, c).map_err(|e| err("geometry", e.to_string()))?.stiffness;
@@ -467,9 +567,26 @@ impl BearingGeometry {
         )
     }
 
-    /// Axial play P_e = 2 A0 sin α0 (notes §2.1).
+    /// Axial play P_e = 2 A0 sin α0 (notes §2.1), α0 a deep groove's clearance angle.
     pub fn axial_play(&self) -> f64 {
-        2.0 * self.centre_distance * self.free_contact_angle.sin()
+        match self.deep_groove {
+            Some(g) => g.axial_play,
+            None => 2.0 * self.centre_distance * self.free_contact_angle.sin(),
+        }
+    }
+
+    /// Angle from the radial line, about the groove's curvature centre, at which the inner or
+    /// outer groove meets its shoulder (rad): cos θ = (ℜ_i − d_si/2)/(f_i D) for the inner ring,
+    /// (d_so/2 − r_f,o)/(f_o D) for the outer one. None without a shoulder diameter or for one
+    /// that does not meet the groove.
+    pub fn shoulder_edge_angle(&self, inner: bool) -> Option<f64> {
+        let d = self.ball_diameter;
+        let c = if inner {
+            (self.inner_groove_radius - 0.5 * self.shoulders.0?) / (self.inner_conformity * d)
+        } else {
+            (0.5 * self.shoulders.1? - self.outer_groove_radius) / (self.outer_conformity * d)
+        };
+        (c > 0.0 && c < 1.0).then(|| c.acos())
     }
 
     /// γ = D cos α / d_m.
@@ -506,10 +623,13 @@ pub(crate) mod tests {
             pitch_diameter: Length::si(dm_mm * 1e-3),
             contact_angle: Some(Angle::si(15f64.to_radians())),
             diametral_clearance: None,
+            radial_clearance: None,
             inner_conformity: 0.52,
             outer_conformity: 0.53,
             inner_race_clearance: None,
             outer_race_clearance: None,
+            inner_shoulder_diameter: None,
+            outer_shoulder_diameter: None,
         };
         BearingGeometry::new(&spec, None, None, None, None, HertzMethod::Exact).unwrap()
     }
@@ -565,10 +685,13 @@ pub(crate) mod tests {
             pitch_diameter: Length::si(65.004e-3),
             contact_angle: None,
             diametral_clearance: Some(Length::si(2.0 * 0.615e-3 * (1.0 - 15f64.to_radians().cos()))),
+            radial_clearance: None,
             inner_conformity: 0.52,
             outer_conformity: 0.53,
             inner_race_clearance: None,
             outer_race_clearance: None,
+            inner_shoulder_diameter: None,
+            outer_shoulder_diameter: None,
         };
         let g = BearingGeometry::new(&spec, None, None, None, None, HertzMethod::Exact).unwrap();
         assert!((g.free_contact_angle - 15f64.to_radians()).abs() < 1e-12);
@@ -600,10 +723,13 @@ pub(crate) mod tests {
             pitch_diameter: Length::si(70.004e-3),
             contact_angle: Some(Angle::si(15f64.to_radians())),
             diametral_clearance: None,
+            radial_clearance: None,
             inner_conformity: 0.52,
             outer_conformity: 0.53,
             inner_race_clearance: None,
             outer_race_clearance: None,
+            inner_shoulder_diameter: None,
+            outer_shoulder_diameter: None,
         };
         let mut cage = CageSpec {
             inner_diameter: Length::si(66e-3),

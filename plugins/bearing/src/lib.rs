@@ -2,6 +2,8 @@
 //!
 //! - [`geometry`]: the bearing's scene description, checked and derived geometry (physics-notes
 //!   §2.1), Hertz constants per race, characteristic frequencies (§7);
+//! - [`deep_groove`]: the deep-groove (radial) bearing's clearance, free contact angle and axial
+//!   play (geometry `radial_clearance`);
 //! - [`spring`]: the quasi-static 5-DOF nonlinear spring (§3.1) with its analytic tangent
 //!   stiffness;
 //! - [`quasistatic`]: the Jones–Harris quasi-static model at speed (§3.2);
@@ -26,6 +28,7 @@
 pub mod broad_phase;
 pub mod component;
 mod component_made;
+pub mod deep_groove;
 pub mod dynamics;
 pub mod friction_loss;
 pub mod geometry;

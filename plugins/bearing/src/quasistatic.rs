@@ -487,11 +487,29 @@ impl JonesHarris {
             RingDof::Force(v) => v * self.sense,
             RingDof::Displacement(_) => 0.0,
         };
-        let sa0 = g.free_contact_angle.sin().max(0.05);
-        let qball = (fa.max(0.0) / (g.ball_count as f64 * sa0)).max(1e-3);
-        q[0] = self.sense
-            * ((qball / self.spring.k_n).powf(2.0 / 3.0) / sa0 + g.race_clearance.0 + g.race_clearance.1
-                - self.spring.preload_shift);
+        if let Some(dg) = g.deep_groove {
+            // a deep groove: centred without thrust, else past the axial play in the thrust's way
+            let sa0 = dg.free_contact_angle.sin().max(0.05);
+            let qball = fa.abs() / (g.ball_count as f64 * sa0);
+            let reach = 0.5 * dg.axial_play + (qball / self.spring.k_n).powf(2.0 / 3.0) / sa0;
+            q[0] = if fa == 0.0 { 0.0 } else { self.sense * fa.signum() * reach }
+                - self.sense * self.spring.preload_shift;
+            // and radially past the clearance towards a radial load (Q_max ≈ 5 F_r/Z)
+            let f = |i: usize| if let RingDof::Force(v) = op.dofs[i] { v } else { 0.0 };
+            let fr = f(1).hypot(f(2));
+            if fr > 0.0 {
+                let qmax = 5.0 * fr / g.ball_count as f64;
+                let reach = 0.5 * dg.radial_clearance + (qmax / self.spring.k_n).powf(2.0 / 3.0);
+                q[1] = reach * f(1) / fr;
+                q[2] = reach * f(2) / fr;
+            }
+        } else {
+            let sa0 = g.free_contact_angle.sin().max(0.05);
+            let qball = (fa.max(0.0) / (g.ball_count as f64 * sa0)).max(1e-3);
+            q[0] = self.sense
+                * ((qball / self.spring.k_n).powf(2.0 / 3.0) / sa0 + g.race_clearance.0 + g.race_clearance.1
+                    - self.spring.preload_shift);
+        }
         Self::apply_displacements(op, &mut q);
         let (idx, n) = Self::free(op);
         let scale = 1.0

@@ -54,6 +54,9 @@ pub struct SpringModel {
     /// Axial preload by displacement u_p (m): the axial shift is δ_a,j + u_p, as if the inner
     /// ring sat u_p further in its thrust direction at q = 0 (mounting interference).
     pub preload_shift: f64,
+    /// Grooves full on both sides (a deep-groove bearing): contact lines of either sign of α carry
+    /// load.
+    pub two_sided: bool,
 }
 
 impl SpringModel {
@@ -69,6 +72,7 @@ impl SpringModel {
             sense: sense.signum(),
             cage_ratio: 0.5 * (1.0 - g.gamma(g.free_contact_angle)),
             preload_shift: 0.0,
+            two_sided: g.deep_groove.is_some(),
         }
     }
 
@@ -106,7 +110,8 @@ impl SpringModel {
             // An angular-contact bearing carries thrust one way only: a contact line turned past
             // zero angle (a1 ≤ 0, beyond the axial play) meets the relieved shoulder, not the
             // groove, and carries nothing (as the Jones–Harris solver refuses reverse thrust).
-            if delta > 0.0 && a > 0.0 && a1 > 0.0 {
+            // A deep groove is full on both sides.
+            if delta > 0.0 && a > 0.0 && (a1 > 0.0 || self.two_sided) {
                 let (sa, ca) = (a1 / a, a2 / a);
                 let root = delta.sqrt();
                 let load = self.k_n * delta * root;

@@ -17,15 +17,18 @@
 //! Files: this one holds the component (its scene table and its `build`); `operating.rs` the
 //! `quasistatic` operating point; `outputs.rs` the life and friction at a quasi-static solution
 //! (the `life` and `friction` tables); `dynamic.rs` the expansion into the dynamic bearing (balls,
-//! cage, contact elements); `scene.rs` the reader of a scene's bearings. The spring element is
+//! cage, contact elements); `scene.rs` the reader of a scene's bearings; `system.rs` the state
+//! and warnings at a system solution (`raceway static`). The spring element is
 //! [`crate::spring_element`], the thrust direction [`crate::thrust`].
 
 mod dynamic;
 mod operating;
+mod opposed;
 mod outputs;
 mod report;
 mod scene;
 mod set;
+mod system;
 
 pub use crate::spring_element::{BallBearingSpring, SpringOptions};
 pub use crate::thrust::ThrustDirection;
@@ -34,6 +37,7 @@ pub use outputs::QuasiStaticOutputs;
 pub use report::{pass_frequencies, ring_displacement_line};
 pub use scene::{SceneBearing, bearings_in};
 pub use set::{Arrangement, BearingSetComponent};
+pub use system::{CONTACT_ANGLE_LIMIT_DEG, PRELOAD_GROWTH_FACTOR, PRESSURE_LIMIT_PA};
 
 use crate::dynamics::equivalent::BallBearingQuasiStatic;
 use crate::dynamics::{DynamicsSpec, PreparedDynamics};
@@ -286,6 +290,13 @@ impl Component for BallBearingComponent {
             b.add_element(Box::new(spring));
             return Ok(());
         };
+        if geometry.deep_groove.is_some() {
+            return Err(BuildError::at(
+                "dynamics",
+                "a deep-groove bearing (`geometry.radial_clearance`) has the spring and quasi-static models only: \
+                 the dynamic ball–race contact carries thrust one way (leave out the `dynamics` table)",
+            ));
+        }
         let bearing = self.prepare_with(geometry).map_err(build_error)?;
         let mounting = self.mounting(&bearing).map_err(build_error)?;
         let prepared = Arc::new(PreparedDynamics::new(bearing, dy));
@@ -317,7 +328,15 @@ impl Component for BallBearingComponent {
     }
 
     fn operating_point(&self, request: &OperatingRequest<'_>) -> Option<Result<OperatingReport, BuildError>> {
+        if let Some(solution) = request.solution {
+            let node = self.node.as_deref()?;
+            return Some(self.report_at_solution(request, solution, node));
+        }
         Some(self.operating_report(request))
+    }
+
+    fn check_scene(&self, scene: &toml::Table) -> Result<(), BuildError> {
+        self.check_opposed(scene)
     }
 }
 
@@ -346,7 +365,7 @@ impl BallBearingComponent {
         let extra = self.quasistatic_outputs(&s).map_err(build_error)?;
         let how = report::operating_angles(&s);
         let frequencies = report::pass_frequencies(s.balls.len(), speed, s.cage_speed, "ball", &how);
-        let json = report::bearing_json(&name, &s, self.quasistatic.control, &extra);
+        let json = report::bearing_json(&name, &s, self.quasistatic.control, &extra, &jh.geometry);
         let text = report::table_text(&name, &s, &extra);
         Ok(OperatingReport { name, json, text, frequencies })
     }

@@ -18,7 +18,7 @@
 use super::BallBearingComponent;
 use crate::preload::PreloadKind;
 use crate::thrust::ThrustDirection;
-use raceway_core::model::{BodyRef, BuildError, Component, ModelBuilder};
+use raceway_core::model::{BodyRef, BuildError, Component, ModelBuilder, OperatingReport, OperatingRequest};
 use raceway_core::units::Force;
 use serde::{Deserialize, Serialize};
 
@@ -95,8 +95,8 @@ pub struct BearingSetComponent {
 }
 
 impl BearingSetComponent {
-    /// The bearings the set expands into, checked.
-    pub fn bearings(&self, b: &ModelBuilder) -> Result<Vec<BallBearingComponent>, BuildError> {
+    /// The bearings the set expands into, checked (their node order too, given the builder).
+    pub fn bearings(&self, b: Option<&ModelBuilder>) -> Result<Vec<BallBearingComponent>, BuildError> {
         let senses = self.arrangement.senses();
         let n = senses.len();
         let nodes: Vec<String> = match (&self.node, &self.nodes) {
@@ -119,6 +119,7 @@ impl BearingSetComponent {
         };
         let mut last = f64::NEG_INFINITY;
         for (k, name) in nodes.iter().enumerate() {
+            let Some(b) = b else { break };
             if let Some(BodyRef::Node { flex, node }) = b.structure().find(name) {
                 let x = b.structure().flex[flex].nodes[node].position.x;
                 if x < last {
@@ -198,7 +199,7 @@ impl BearingSetComponent {
 #[typetag::serde(name = "ball_bearing_set")]
 impl Component for BearingSetComponent {
     fn build(&self, b: &mut ModelBuilder) -> Result<(), BuildError> {
-        for c in self.bearings(b)? {
+        for c in self.bearings(Some(b))? {
             c.build(b).map_err(|mut e| {
                 e.path = if e.path.is_empty() { "bearing".into() } else { format!("bearing.{}", e.path) };
                 e.message = format!("{}: {}", c.name, e.message);
@@ -210,6 +211,24 @@ impl Component for BearingSetComponent {
 
     fn name(&self) -> Option<&str> {
         Some(&self.name)
+    }
+
+    /// Only at a system solution (`raceway static`): each bearing's state there, as one report
+    /// {"name", "set": [each bearing's JSON]} (a set has no operating point of its own).
+    fn operating_point(&self, request: &OperatingRequest<'_>) -> Option<Result<OperatingReport, BuildError>> {
+        request.solution?;
+        let reports = self.bearings(None).and_then(|list| {
+            list.iter().filter_map(|c| c.operating_point(request)).collect::<Result<Vec<_>, _>>()
+        });
+        Some(reports.map(|reports| OperatingReport {
+            name: self.name.clone(),
+            json: serde_json::json!({
+                "name": self.name,
+                "set": reports.iter().map(|r| r.json.clone()).collect::<Vec<_>>(),
+            }),
+            text: reports.iter().map(|r| r.text.as_str()).collect(),
+            frequencies: reports.into_iter().flat_map(|r| r.frequencies).collect(),
+        }))
     }
 }
 
@@ -228,7 +247,7 @@ mod tests {
         let s = set(&format!(
             "name = \"f\"\narrangement = \"TBT\"\nnode = \"r.n0\"\npreload = \"300 N\"\n{BEARING}"
         ));
-        let b = s.bearings(&ModelBuilder::new()).unwrap();
+        let b = s.bearings(Some(&ModelBuilder::new())).unwrap();
         let dirs: Vec<_> = b.iter().map(|c| c.thrust_direction).collect();
         assert_eq!(dirs, [ThrustDirection::PlusX, ThrustDirection::PlusX, ThrustDirection::MinusX]);
         let p: Vec<_> = b.iter().map(|c| c.preload.unwrap().value()).collect();
@@ -242,14 +261,14 @@ mod tests {
         let s = set(&format!(
             "name = \"f\"\narrangement = \"DT\"\nnode = \"r.n0\"\npreload = \"300 N\"\n{BEARING}"
         ));
-        let e = s.bearings(&ModelBuilder::new()).unwrap_err();
+        let e = s.bearings(Some(&ModelBuilder::new())).unwrap_err();
         assert_eq!(e.path, "preload");
         assert!(e.message.contains("towards +x only") && e.message.contains("`f_1`, `f_2`"), "{}", e.message);
         let s = set(&format!("name = \"f\"\narrangement = \"DB\"\nnodes = [\"r.n0\"]\n{BEARING}"));
-        assert!(s.bearings(&ModelBuilder::new()).unwrap_err().message.contains("give 2 nodes"));
+        assert!(s.bearings(Some(&ModelBuilder::new())).unwrap_err().message.contains("give 2 nodes"));
         let s = set(&format!(
             "name = \"f\"\narrangement = \"DB\"\nnode = \"r.n0\"\nthrust_direction = \"-x\"\n{BEARING}"
         ));
-        assert_eq!(s.bearings(&ModelBuilder::new()).unwrap_err().path, "thrust_direction");
+        assert_eq!(s.bearings(Some(&ModelBuilder::new())).unwrap_err().path, "thrust_direction");
     }
 }
