@@ -465,3 +465,20 @@ geometry = {{ ball_count = 12, ball_diameter = "12.3 mm", pitch_diameter = "65.0
     let good = common::load(&scene("-x"));
     good.build_for_analysis().unwrap();
 }
+
+/// The truncation warning: with a low inner shoulder (Ø54 mm: the groove's edge at 26.2° from the
+/// radial line) the front pair's inner ellipses at 18000 rpm run over it; with the usual Ø56 mm
+/// (42.2°) they do not.
+#[test]
+fn a_low_shoulder_truncates_the_contact_ellipse() {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap();
+    for (d, truncated) in [("54 mm", true), ("56 mm", false)] {
+        let scene = common::load_with(&text, &[&format!("front.bearing.geometry.inner_shoulder_diameter=\"{d}\"")]);
+        let r = raceway::cli::analyses::static_result(&scene, "18000rpm").unwrap();
+        let (_, warnings) = raceway::cli::system_states::bearing_states(&scene, &r).unwrap();
+        eprintln!("measured: shoulder {d}: {warnings:#?}");
+        let hit = warnings.iter().any(|w| w.contains("inner contact ellipse") && w.contains("truncated"));
+        assert_eq!(hit, truncated, "{warnings:?}");
+    }
+}
