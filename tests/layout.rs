@@ -474,7 +474,8 @@ fn a_low_shoulder_truncates_the_contact_ellipse() {
     let text =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap();
     for (d, truncated) in [("54 mm", true), ("56 mm", false)] {
-        let scene = common::load_with(&text, &[&format!("front.bearing.geometry.inner_shoulder_diameter=\"{d}\"")]);
+        let scene =
+            common::load_with(&text, &[&format!("front.bearing.geometry.inner_shoulder_diameter=\"{d}\"")]);
         let r = raceway::cli::analyses::static_result(&scene, "18000rpm").unwrap();
         let (_, warnings) = raceway::cli::system_states::bearing_states(&scene, &r).unwrap();
         eprintln!("measured: shoulder {d}: {warnings:#?}");

@@ -10,8 +10,11 @@ use raceway_core::analysis::StaticResult;
 use raceway_core::scene::LoadedScene;
 use serde_json::Value;
 
+/// Each bearing's state JSON by bearing name.
+pub type BearingStates = Vec<(String, Value)>;
+
 /// The states by bearing name, and every warning as "bearing `NAME`: ...".
-pub fn bearing_states(loaded: &LoadedScene, r: &StaticResult) -> Result<(Vec<(String, Value)>, Vec<String>)> {
+pub fn bearing_states(loaded: &LoadedScene, r: &StaticResult) -> Result<(BearingStates, Vec<String>)> {
     let solution = |name: &str| -> Option<[f64; 5]> {
         if let Some(i) = r.nodes.iter().position(|n| n == name) {
             return Some(r.displacement[i]);

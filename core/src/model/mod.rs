@@ -19,7 +19,7 @@ pub use channel::{Channel, ChannelSource};
 pub use compiled::{ElementFilter, Model};
 pub use component::Component;
 pub use energy::Energy;
-pub use operating::{Frequency, OperatingReport, OperatingRequest};
+pub use operating::{Frequency, OperatingReport, OperatingRequest, SolutionDisplacements};
 
 pub use crate::build_error::BuildError;
 pub use crate::element::{Context, Loads, Resolver};

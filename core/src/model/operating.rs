@@ -5,6 +5,10 @@
 
 use serde_json::Value;
 
+/// The displacements of a system solution by node or rigid-body name
+/// ([`OperatingRequest::solution`]).
+pub type SolutionDisplacements<'a> = &'a dyn Fn(&str) -> Option<[f64; 5]>;
+
 /// What the front end asks for.
 pub struct OperatingRequest<'a> {
     /// Inner-ring (shaft) speed in rad/s given on the command line; it overrides the
@@ -21,7 +25,7 @@ pub struct OperatingRequest<'a> {
     /// mass and small rotation from its scene pose); None for a name that is neither. `None`
     /// when the request is not at a system solution: each component solves its own operating
     /// point alone.
-    pub solution: Option<&'a dyn Fn(&str) -> Option<[f64; 5]>>,
+    pub solution: Option<SolutionDisplacements<'a>>,
 }
 
 impl OperatingRequest<'_> {

@@ -4,7 +4,7 @@
 //! node's speed.
 
 use super::{LoadedScene, SceneError};
-use crate::model::{Model, OperatingReport, OperatingRequest};
+use crate::model::{Model, OperatingReport, OperatingRequest, SolutionDisplacements};
 use std::cell::OnceCell;
 
 impl LoadedScene {
@@ -27,7 +27,7 @@ impl LoadedScene {
         speed: Option<f64>,
         traction: bool,
         only: Option<&str>,
-        solution: Option<&dyn Fn(&str) -> Option<[f64; 5]>>,
+        solution: Option<SolutionDisplacements<'_>>,
     ) -> Result<Vec<OperatingReport>, SceneError> {
         let model: OnceCell<Result<Model, SceneError>> = OnceCell::new();
         let node_speed = |node: &str| -> Option<f64> {
