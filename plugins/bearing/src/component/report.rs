@@ -8,8 +8,8 @@
 //! "orbital_speed_rad_s", "spin_speed_rad_s", "film_central_inner_m", "outer_control" (this
 //! ball's controlling race is the outer), "peak_pressure_inner_pa", "peak_pressure_outer_pa",
 //! "semi_axes_inner_m", "semi_axes_outer_m" ([a, b] of the Hertz ellipse)}], "life": {...},
-//! "friction": {...}, "life_friction_note", "deep_groove" (null, or for a deep-groove bearing
-//! {"radial_clearance_m", "free_contact_angle_deg" (from the clearance), "axial_play_m"})} (life and friction: [`QuasiStaticOutputs`],
+//! "friction": {...}, "life_friction_note"}, and for a deep-groove bearing only "deep_groove":
+//! {"radial_clearance_m", "free_contact_angle_deg" (from the clearance), "axial_play_m"} (life and friction: [`QuasiStaticOutputs`],
 //! docs/life-friction.md; null when not rated, the note says why). `film_central_inner_m` is
 //! the Hamrock–Dowson central film (notes §4.1) at the inner contact, null for an unloaded ball.
 //!
@@ -46,15 +46,7 @@ pub(super) fn bearing_json(
     g: &BearingGeometry,
 ) -> Value {
     let q = s.ring_displacement;
-    let deep_groove = g.deep_groove.map(|d| {
-        json!({
-            "radial_clearance_m": d.radial_clearance,
-            "free_contact_angle_deg": d.free_contact_angle.to_degrees(),
-            "axial_play_m": d.axial_play,
-        })
-    });
-    json!({
-        "deep_groove": deep_groove,
+    let mut v = json!({
         "life": extra.life,
         "friction": extra.friction,
         "life_friction_note": extra.note,
@@ -80,7 +72,15 @@ pub(super) fn bearing_json(
             "semi_axes_inner_m": [b.semi_axes_inner.0, b.semi_axes_inner.1],
             "semi_axes_outer_m": [b.semi_axes_outer.0, b.semi_axes_outer.1],
         })).collect::<Vec<_>>(),
-    })
+    });
+    if let Some(d) = g.deep_groove {
+        v["deep_groove"] = json!({
+            "radial_clearance_m": d.radial_clearance,
+            "free_contact_angle_deg": d.free_contact_angle.to_degrees(),
+            "axial_play_m": d.axial_play,
+        });
+    }
+    v
 }
 
 pub(super) fn table_text(name: &str, s: &QuasiStaticSolution, extra: &QuasiStaticOutputs) -> String {
