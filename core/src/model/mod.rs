@@ -23,7 +23,7 @@ pub use declare::{
     Declarations, Limit, ModelDeclarations, Per, Reference, SectionDecl, SectionItem, SignalGroup,
 };
 pub use energy::Energy;
-pub use operating::{Frequency, OperatingReport, OperatingRequest};
+pub use operating::{Frequency, OperatingReport, OperatingRequest, SolutionDisplacements};
 
 pub use crate::build_error::BuildError;
 pub use crate::element::{Context, Loads, Resolver};

@@ -5,6 +5,10 @@
 
 use serde_json::Value;
 
+/// The displacements of a system solution by node or rigid-body name
+/// ([`OperatingRequest::solution`]).
+pub type SolutionDisplacements<'a> = &'a dyn Fn(&str) -> Option<[f64; 5]>;
+
 /// What the front end asks for.
 pub struct OperatingRequest<'a> {
     /// Inner-ring (shaft) speed in rad/s given on the command line; it overrides the
@@ -16,6 +20,12 @@ pub struct OperatingRequest<'a> {
     /// The speed (rad/s) at t = 0 of a spinning node named as in the scene (`rotor.n3`), or
     /// `None` for a node that does not spin or does not exist. Asking may build the model.
     pub node_speed: &'a dyn Fn(&str) -> Option<f64>,
+    /// At a system solution (`raceway static`): the displacement (u_x, u_y, u_z, θ_y, θ_z) there
+    /// of a node named as in the scene (`rotor.n3`) or of a rigid body (`sleeve`: its centre of
+    /// mass and small rotation from its scene pose); None for a name that is neither. `None`
+    /// when the request is not at a system solution: each component solves its own operating
+    /// point alone.
+    pub solution: Option<SolutionDisplacements<'a>>,
 }
 
 impl OperatingRequest<'_> {

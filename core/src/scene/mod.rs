@@ -591,6 +591,9 @@ impl LoadedScene {
             b.set_origin(format!("element[{i}]"));
             b.add_element(self.listed_element(i)?);
         }
+        for (i, c) in self.scene.components.iter().enumerate() {
+            c.check_scene(&self.table).map_err(|e| self.build_error(e.within(&format!("component[{i}]"))))?;
+        }
         Ok(())
     }
 

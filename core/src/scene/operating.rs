@@ -4,7 +4,7 @@
 //! node's speed.
 
 use super::{LoadedScene, SceneError};
-use crate::model::{Model, OperatingReport, OperatingRequest};
+use crate::model::{Model, OperatingReport, OperatingRequest, SolutionDisplacements};
 use std::cell::OnceCell;
 
 impl LoadedScene {
@@ -33,7 +33,19 @@ impl LoadedScene {
         traction: bool,
         only: Option<&str>,
     ) -> Result<Vec<OperatingReport>, SceneError> {
-        self.operating_points_of(speed, traction, only, true)
+        self.operating_points_of(speed, traction, only, None, true)
+    }
+
+    /// [`Self::operating_points`] at a system solution: `solution` gives the displacement of a
+    /// node or rigid body there ([`OperatingRequest::solution`]).
+    pub fn operating_points_at(
+        &self,
+        speed: Option<f64>,
+        traction: bool,
+        only: Option<&str>,
+        solution: Option<SolutionDisplacements<'_>>,
+    ) -> Result<Vec<OperatingReport>, SceneError> {
+        self.operating_points_of(speed, traction, only, solution, true)
     }
 
     /// The operating point at `speed` of the component named `name`, or `None` if it has none
@@ -43,7 +55,7 @@ impl LoadedScene {
         name: &str,
         speed: Option<f64>,
     ) -> Result<Option<OperatingReport>, SceneError> {
-        Ok(self.operating_points_of(speed, false, Some(name), false)?.into_iter().next())
+        Ok(self.operating_points_of(speed, false, Some(name), None, false)?.into_iter().next())
     }
 
     fn operating_points_of(
@@ -51,6 +63,7 @@ impl LoadedScene {
         speed: Option<f64>,
         traction: bool,
         only: Option<&str>,
+        solution: Option<SolutionDisplacements<'_>>,
         named: bool,
     ) -> Result<Vec<OperatingReport>, SceneError> {
         let model: OnceCell<Result<Model, SceneError>> = OnceCell::new();
@@ -59,7 +72,7 @@ impl LoadedScene {
             let p = m.structure.speed_of(m.structure.find(node)?)?;
             Some(m.structure.speeds[p].at(0.0).speed)
         };
-        let request = OperatingRequest { speed, traction, node_speed: &node_speed };
+        let request = OperatingRequest { speed, traction, node_speed: &node_speed, solution };
         let mut out = Vec::new();
         for (i, c) in self.scene.components.iter().enumerate() {
             if only.is_some() && c.name() != only {
