@@ -3,6 +3,9 @@
 //! preload, 10000 rpm). References: the Jones–Harris quasi-static solution (physics-notes §3.2),
 //! conservation of energy without traction and damping, and the kinematic varying-compliance
 //! frequency Z·f_c (notes §7). Run with `-- --nocapture` to see the measured figures.
+//!
+//! (Over 600 lines, kept whole: one idea, the dynamic bearing's validation on one scene, whose
+//! cases share its runs and helpers.)
 
 mod common;
 

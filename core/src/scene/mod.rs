@@ -1,6 +1,9 @@
 //! Scene files: the TOML schema, loading with `--set` overrides, validation, and errors that
 //! name the file, line and key (DESIGN.md ideas 1 and 6).
 //!
+//! (Over 600 lines, kept whole: one idea, loading a scene in the stages below, which share the
+//! table, its source map and the error type.)
+//!
 //! Loading runs in stages so that every mistake is reported where it was written:
 //! 1. parse the text (TOML syntax errors carry their line and column);
 //! 2. index the line of every key (`SourceMap`);

@@ -2,6 +2,9 @@
 //! Analysis*): the scene description ([`GeometrySpec`], [`CageSpec`], [`LubricantSpec`]) and the
 //! checked, derived [`BearingGeometry`].
 //!
+//! (Over 600 lines, kept whole: one idea, the geometry a scene gives and what is derived from it;
+//! the deep-groove route lives in `deep_groove.rs`.)
+//!
 //! Derived quantities:
 //! - curvature-centre distance A0 = B·D, B = f_i + f_o − 1 (§2.1);
 //! - free contact angle from the diametral clearance, cos α0 = 1 − P_d/(2A0), or given;

@@ -2,6 +2,9 @@
 //! §3.2; Jones 1960, ASME J. Basic Eng. 82:309; Harris & Kotzalas, *Advanced Concepts of Bearing
 //! Technology*, ch. 3; Hamrock & Dowson, NASA TM-81691, ch. 3).
 //!
+//! (Over 1000 lines, kept whole: one idea, the Jones–Harris equilibrium — the per-ball problem,
+//! the ring equations and their Newton solves share the ball state and its Jacobian.)
+//!
 //! Per ball j (load plane at azimuth ψ_j, X1 axial and X2 radial position of the ball centre from
 //! the outer groove centre): A1 = A0' sin α0 + δ_a,j, A2 = A0' cos α0 + δ_r,j (the axial and radial
 //! shifts of the inner groove centre, mapped to raceway's frame exactly as in [`crate::spring`]);
