@@ -5,7 +5,7 @@ use crate::{SceneSpec, to_py};
 use numpy::ndarray::{Array1, Array3};
 use numpy::{Complex64, IntoPyArray, PyArray1, PyArray3};
 use pyo3::prelude::*;
-use raceway::cli::analyses::{campbell_result, modal_result, static_result, unbalance_result};
+use raceway::cli::analyses::{campbell_result, modal_result, static_of, unbalance_result};
 use raceway::cli::quasistatic::quasistatic_of;
 use serde_json::json;
 
@@ -104,8 +104,8 @@ fn unbalance<'py>(
 /// Static deflection: (the JSON `raceway static --json` prints, static.csv text).
 #[pyfunction]
 fn statics(py: Python<'_>, scene: SceneSpec, speed: &str) -> PyResult<(String, String)> {
-    let r = py.detach(|| scene.load().and_then(|l| static_result(&l, speed))).map_err(|e| to_py(py, e))?;
-    let text = serde_json::to_string_pretty(&r).map_err(|e| to_py(py, e.into()))?;
+    let (r, v, _) = py.detach(|| scene.load().and_then(|l| static_of(&l, speed))).map_err(|e| to_py(py, e))?;
+    let text = serde_json::to_string_pretty(&v).map_err(|e| to_py(py, e.into()))?;
     Ok((text, r.to_csv()))
 }
 

@@ -247,16 +247,24 @@ pub fn static_result(loaded: &LoadedScene, speed: &str) -> Result<StaticResult> 
     Ok(analysis::static_deflection(&mut model, rpm * std::f64::consts::PI / 30.0)?)
 }
 
+/// The static deflection at `speed`, the object `raceway static --json` prints (with each
+/// bearing's state at the solution and the warnings) and the warnings; the Python package's
+/// `Scene.static()` calls it too.
+pub fn static_of(loaded: &LoadedScene, speed: &str) -> Result<(StaticResult, serde_json::Value, Vec<String>)> {
+    let r = static_result(loaded, speed)?;
+    let (states, warnings) = super::system_states::bearing_states(loaded, &r)?;
+    let v = super::system_states::static_json(&r, &states, &warnings)?;
+    Ok((r, v, warnings))
+}
+
 /// `raceway static`.
 pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &[String]) -> Result<()> {
     let loaded = load_scene(scene, set)?;
-    let r = static_result(&loaded, speed)?;
-    let (states, warnings) = super::system_states::bearing_states(&loaded, &r)?;
+    let (r, v, warnings) = static_of(&loaded, speed)?;
     for w in &warnings {
         eprintln!("warning: {w}");
     }
     if json {
-        let v = super::system_states::static_json(&r, &states, &warnings)?;
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!(
