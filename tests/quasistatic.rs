@@ -101,6 +101,9 @@ fn quasistatic_json_shape_and_jones_harris_rows() {
             "contact_angle_inner_deg",
             "contact_angle_outer_deg",
             "film_central_inner_m",
+            "film_central_outer_m",
+            "film_minimum_inner_m",
+            "film_minimum_outer_m",
             "load_inner_n",
             "load_outer_n",
             "orbital_speed_rad_s",
@@ -109,13 +112,29 @@ fn quasistatic_json_shape_and_jones_harris_rows() {
             "peak_pressure_outer_pa",
             "semi_axes_inner_m",
             "semi_axes_outer_m",
-            "spin_speed_rad_s"
+            "spin_speed_rad_s",
+            "spin_to_roll_inner",
+            "spin_to_roll_outer"
         ]
     );
     check_row(b, 18.574, 17.533, 308.71, 321.35, 33.274);
     // notes §4.1 test vector at this operating point: central film 0.673 µm at the inner race (1 %)
     let h = b["balls"][0]["film_central_inner_m"].as_f64().unwrap();
     assert!((h / 0.673e-6 - 1.0).abs() < 0.01, "{h}");
+    // issue 15: both contacts' films (notes §4.1: outer h_c 0.787, h_min 0.650, inner h_min
+    // 0.560 µm; 1 %) and spin-to-roll (outer control: the outer contact does not spin; inner
+    // 0.114861, regression of `ball_contacts`' closed-form check)
+    let ball = &b["balls"][0];
+    for (key, want) in [
+        ("film_central_outer_m", 0.787e-6),
+        ("film_minimum_outer_m", 0.650e-6),
+        ("film_minimum_inner_m", 0.560e-6),
+    ] {
+        let got = ball[key].as_f64().unwrap();
+        assert!((got / want - 1.0).abs() < 0.01, "{key} = {got}, want {want}");
+    }
+    assert!((ball["spin_to_roll_inner"].as_f64().unwrap() / 0.114861 - 1.0).abs() < 1e-4, "{ball}");
+    assert!(ball["spin_to_roll_outer"].as_f64().unwrap().abs() < 1e-12, "{ball}");
     // cage speed from the outer-control kinematics is near the nominal f_c = 36.775 Hz of §7
     // (the loaded angles raise it: 36.93 Hz)
     let fc = b["cage_speed_rad_s"].as_f64().unwrap() / (2.0 * std::f64::consts::PI);

@@ -1,12 +1,9 @@
 //! Friction torque, power loss and heat of the ball bearing at a quasi-static solution
 //! (physics-notes-2 §4, §6.1; the plugin-neutral laws are `raceway_tribology::friction`).
 //!
-//! Per ball, from the Jones–Harris kinematics of [`crate::quasistatic`] (outer ring fixed,
-//! Harris' frame of notes-2 §4.5: spin axis e_b = (−sin β, cos β) in (radial, axial), outer
-//! normal (cos α_o, sin α_o), inner −(cos α_i, sin α_i)):
-//! - spin of the ball relative to each ring about the contact normal,
-//!   ω_s,o = (ω_B e_b + ω_m ẑ)·n_o, ω_s,i = (ω_B e_b − (ω_i − ω_m) ẑ)·n_i, and the entrainment
-//!   speeds ũ_i = |ω_i − ω_m|(d_m/2 − (D/2) cos α_i), ũ_o = |ω_m|(d_m/2 + (D/2) cos α_o); the
+//! Per ball, from the Jones–Harris kinematics of [`crate::quasistatic`] (outer ring fixed):
+//! - spin of the ball relative to each ring about the contact normal and the entrainment
+//!   speeds of [`crate::ball_contacts`] (Harris' frame of notes-2 §4.5); the
 //!   raceway-control kinematics roll without slip at both contact centres, so the contact
 //!   loss is the spin loss: the scene's traction law integrated over the Hertz ellipse
 //!   (`friction::slip`), with the Hamrock–Dowson central film at each contact;
@@ -29,11 +26,11 @@
 //! `friction.lubrication`, and the SKF-model structure with the notes' unconfirmed 72 B
 //! constants when `friction.bore` and `friction.outside_diameter` are given.
 
+use crate::ball_contacts::{ContactKinematics, ball_contacts, film};
 use crate::dynamics::Guide;
 use crate::geometry::BearingGeometry;
 use crate::quasistatic::QuasiStaticSolution;
 use raceway_core::units::Length;
-use raceway_tribology::ehl::DimensionlessGroups;
 use raceway_tribology::friction::HeatSplit;
 use raceway_tribology::friction::drag::{Mixture, ball_drag};
 use raceway_tribology::friction::palmgren::{Lubrication, PalmgrenTorque, PalmgrenType, palmgren_torque};
@@ -204,23 +201,6 @@ pub struct BearingFriction {
     pub skf: Option<SkfTorque>,
 }
 
-/// The Hamrock–Dowson central film (m) of a contact of radius `rx` under `q` at entrainment
-/// `u`, its ellipticity k = a/b from the solution's semi-axes (the groups built directly: no
-/// second Hertz solution).
-fn film(g: &BearingGeometry, rx: f64, ab: (f64, f64), q: f64, u: f64) -> f64 {
-    if q <= 0.0 || u <= 0.0 || ab.1 <= 0.0 {
-        return 0.0;
-    }
-    let (l, ep) = (&g.lubricant, g.e_prime);
-    let groups = DimensionlessGroups {
-        speed: l.viscosity.value() * u / (ep * rx),
-        material: l.pressure_viscosity.value() * ep,
-        load: q / (ep * rx * rx),
-        ellipticity: ab.0 / ab.1,
-    };
-    groups.central_film() * rx
-}
-
 /// Friction of bearing `g` at solution `s` with the table `spec`, the traction law `law` and
 /// the cage's guiding ring `guide`.
 pub fn bearing_friction(
@@ -238,48 +218,47 @@ pub fn bearing_friction(
     let mut heat = HeatSplit::default();
     let mut balls = Vec::with_capacity(s.balls.len());
     for b in &s.balls {
-        let (sb, cb) = b.pitch_angle.sin_cos();
-        let eb = [-sb, cb];
-        let (si, ci) = b.contact_angle_inner.sin_cos();
-        let (so, co) = b.contact_angle_outer.sin_cos();
-        let (wm, wb) = (b.orbital_speed, b.spin_speed);
-        // relative angular velocity (radial, axial) of the ball to each ring, dotted with n
-        let ws_o = (wb * eb[0]) * co + (wb * eb[1] + wm) * so;
-        let ws_i = -((wb * eb[0]) * ci + (wb * eb[1] - (wi - wm)) * si);
-        let u_i = (wi - wm).abs() * (0.5 * dm - 0.5 * d * ci);
-        let u_o = wm.abs() * (0.5 * dm + 0.5 * d * co);
-        let mut contact =
-            |inner: bool, q: f64, cos_a: f64, ab: (f64, f64), spin: f64, u: f64| -> ContactFriction {
-                if q <= 0.0 {
-                    return ContactFriction { spin_rad_s: spin, entrainment_m_s: u, ..Default::default() };
-                }
-                let rx = 0.5 * d * if inner { 1.0 - d * cos_a / dm } else { 1.0 + d * cos_a / dm };
-                let h = film(g, rx, ab, q, u);
-                let c = SlipContact {
-                    load: q,
-                    a: ab.0,
-                    b: ab.1,
-                    centre_slip: [0.0; 2],
-                    spin,
-                    entrainment: u,
-                    film: h,
-                };
-                let slip = slip_loss(law, &c, SlipQuadrature::default()).power_w;
-                let fr = rolling_resistance(q, rx, 2.0 * ab.0, u, eta, alpha_p, g.e_prime);
-                let out = ContactFriction {
-                    spin_rad_s: spin,
-                    entrainment_m_s: u,
-                    slip_power_w: slip,
-                    rolling_resistance_n: fr,
-                    rolling_power_w: fr * u,
-                };
-                parts.spin_sliding_w += out.slip_power_w;
-                parts.rolling_resistance_w += out.rolling_power_w;
-                heat += HeatSplit::contact(out.power_w(), inner, spec.ring_heat_share);
-                out
+        let [ki, ko] = ball_contacts(
+            g,
+            wi,
+            b.orbital_speed,
+            b.spin_speed,
+            b.pitch_angle,
+            b.contact_angle_inner,
+            b.contact_angle_outer,
+        );
+        let wm = b.orbital_speed;
+        let mut contact = |inner: bool, q: f64, ab: (f64, f64), k: ContactKinematics| -> ContactFriction {
+            let (spin, u, rx) = (k.spin, k.entrainment, k.rx);
+            if q <= 0.0 {
+                return ContactFriction { spin_rad_s: spin, entrainment_m_s: u, ..Default::default() };
+            }
+            let h = film(g, rx, ab, q, u).map_or(0.0, |f| f.central);
+            let c = SlipContact {
+                load: q,
+                a: ab.0,
+                b: ab.1,
+                centre_slip: [0.0; 2],
+                spin,
+                entrainment: u,
+                film: h,
             };
-        let inner = contact(true, b.load_inner, ci, b.semi_axes_inner, ws_i, u_i);
-        let outer = contact(false, b.load_outer, co, b.semi_axes_outer, ws_o, u_o);
+            let slip = slip_loss(law, &c, SlipQuadrature::default()).power_w;
+            let fr = rolling_resistance(q, rx, 2.0 * ab.0, u, eta, alpha_p, g.e_prime);
+            let out = ContactFriction {
+                spin_rad_s: spin,
+                entrainment_m_s: u,
+                slip_power_w: slip,
+                rolling_resistance_n: fr,
+                rolling_power_w: fr * u,
+            };
+            parts.spin_sliding_w += out.slip_power_w;
+            parts.rolling_resistance_w += out.rolling_power_w;
+            heat += HeatSplit::contact(out.power_w(), inner, spec.ring_heat_share);
+            out
+        };
+        let inner = contact(true, b.load_inner, b.semi_axes_inner, ki);
+        let outer = contact(false, b.load_outer, b.semi_axes_outer, ko);
         let drag = ball_drag(d, wm * 0.5 * dm, &mix).power_w;
         parts.drag_w += drag;
         heat += HeatSplit::oil(drag);
@@ -354,19 +333,6 @@ mod tests {
     use raceway_tribology::traction::{Adore, AdoreParams};
 
     const RPM: f64 = std::f64::consts::PI / 30.0;
-
-    #[test]
-    fn film_from_the_semi_axes_is_the_solutions_film() {
-        let g = table2(12, 65.004);
-        let jh = JonesHarris::new(g.clone(), 1.0, JonesHarrisOptions::default());
-        let s = jh.solve(&Operating::axial(1180.0, 5400.0 * RPM)).unwrap();
-        let b = &s.balls[0];
-        let ci = b.contact_angle_inner.cos();
-        let u = (s.shaft_speed - b.orbital_speed).abs() * 0.5 * (g.pitch_diameter - g.ball_diameter * ci);
-        let rx = 0.5 * g.ball_diameter * (1.0 - g.ball_diameter * ci / g.pitch_diameter);
-        let h = film(&g, rx, b.semi_axes_inner, b.load_inner, u);
-        assert!((h / b.film_central_inner.unwrap() - 1.0).abs() < 1e-9, "{h}");
-    }
 
     fn run(fa: f64, rpm: f64, spec: &FrictionSpec) -> BearingFriction {
         let g = table2(12, 65.004);

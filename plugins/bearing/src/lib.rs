@@ -7,6 +7,8 @@
 //! - [`spring`]: the quasi-static 5-DOF nonlinear spring (§3.1) with its analytic tangent
 //!   stiffness;
 //! - [`quasistatic`]: the Jones–Harris quasi-static model at speed (§3.2);
+//! - [`ball_contacts`]: a ball's two contacts at a Jones–Harris solution (spin, roll,
+//!   entrainment, EHL film), shared by the report and the friction loss;
 //! - [`rating_life`]: ISO 281 / ISO/TS 16281 lives at a quasi-static solution
 //!   (`raceway_tribology::life`);
 //! - [`friction_loss`]: friction torque, power loss by mechanism and heat split at a
@@ -25,6 +27,7 @@
 
 #![warn(missing_docs)]
 
+pub mod ball_contacts;
 pub mod broad_phase;
 pub mod component;
 mod component_made;

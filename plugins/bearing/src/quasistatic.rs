@@ -31,9 +31,9 @@
 //! and in speed when a direct step fails. The 5×5 stiffness reported is −∂F/∂q of the nested
 //! solution (balls re-equilibrated), by central differences.
 
+use crate::ball_contacts::{ball_contacts, film};
 use crate::geometry::BearingGeometry;
 use crate::spring::SpringModel;
-use raceway_tribology::ehl::DimensionlessGroups;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -146,8 +146,18 @@ pub struct BallSolution {
     /// Peak pressure of the outer contact (Pa).
     pub peak_pressure_outer: f64,
     /// Central EHL film thickness at the inner contact (m), Hamrock–Dowson isothermal, fully
-    /// flooded (notes §4.1, `raceway_tribology::ehl`), pure rolling; None when unloaded.
+    /// flooded (notes §4.1, [`crate::ball_contacts::film`]), pure rolling; None when unloaded.
     pub film_central_inner: Option<f64>,
+    /// Minimum EHL film thickness at the inner contact (m), same law; None when unloaded.
+    pub film_minimum_inner: Option<f64>,
+    /// Central EHL film thickness at the outer contact (m), same law; None when unloaded.
+    pub film_central_outer: Option<f64>,
+    /// Minimum EHL film thickness at the outer contact (m), same law; None when unloaded.
+    pub film_minimum_outer: Option<f64>,
+    /// Spin-to-roll ratio ω_s/ω_roll of the inner contact ([`crate::ball_contacts`]; 0 at rest).
+    pub spin_to_roll_inner: f64,
+    /// Spin-to-roll ratio ω_s/ω_roll of the outer contact (0 under outer control).
+    pub spin_to_roll_outer: f64,
 }
 
 /// A bearing's quasi-static equilibrium.
@@ -779,6 +789,11 @@ impl JonesHarris {
                 let (sb, cb) = e.beta.sin_cos();
                 // e_b = cos β (axial) − sin β r̂, mirrored bearings flip the radial part
                 let spin = [e.wb * cb, -self.sense * e.wb * sb * c, -self.sense * e.wb * sb * s];
+                let [ki, ko] = ball_contacts(g, op.speed, e.wm, e.wb, e.beta, ai, ao);
+                let semi_axes_inner = hi.map_or((0.0, 0.0), |h| h.semi_axes(e.qi));
+                let semi_axes_outer = ho.map_or((0.0, 0.0), |h| h.semi_axes(e.qo));
+                let fi = film(g, ki.rx, semi_axes_inner, e.qi, ki.entrainment);
+                let fo = film(g, ko.rx, semi_axes_outer, e.qo, ko.entrainment);
                 BallSolution {
                     azimuth: psi,
                     x1: xs[j][0],
@@ -796,24 +811,16 @@ impl JonesHarris {
                     outer_control: outer[j],
                     centrifugal_force: e.fc,
                     gyroscopic_moment: e.mg,
-                    semi_axes_inner: hi.map_or((0.0, 0.0), |h| h.semi_axes(e.qi)),
-                    semi_axes_outer: ho.map_or((0.0, 0.0), |h| h.semi_axes(e.qo)),
+                    semi_axes_inner,
+                    semi_axes_outer,
                     peak_pressure_inner: hi.map_or(0.0, |h| h.peak_pressure(e.qi)),
                     peak_pressure_outer: ho.map_or(0.0, |h| h.peak_pressure(e.qo)),
-                    film_central_inner: hi.filter(|_| e.qi > 0.0).map(|h| {
-                        // pure rolling, outer ring fixed (notes §4.1): ũ = |ω_i − ω_m| (d_m/2)(1 − γ′cos α_i)
-                        let u = (op.speed - e.wm).abs() * 0.5 * (g.pitch_diameter - g.ball_diameter * e.ci);
-                        let lub = &g.lubricant;
-                        DimensionlessGroups::new(
-                            &h,
-                            e.qi,
-                            u,
-                            lub.viscosity.value(),
-                            lub.pressure_viscosity.value(),
-                        )
-                        .central_film()
-                            * h.rx
-                    }),
+                    film_central_inner: fi.map(|f| f.central),
+                    film_minimum_inner: fi.map(|f| f.minimum),
+                    film_central_outer: fo.map(|f| f.central),
+                    film_minimum_outer: fo.map(|f| f.minimum),
+                    spin_to_roll_inner: ki.spin_to_roll(),
+                    spin_to_roll_outer: ko.spin_to_roll(),
                 }
             })
             .collect();

@@ -5,13 +5,20 @@
 //! or "jones"), "ring_displacement": {"axial_m", "radial_y_m", "radial_z_m", "tilt_y_rad",
 //! "tilt_z_rad"}, "stiffness": 5×5, "cage_speed_rad_s", "balls": [{"azimuth_deg",
 //! "load_inner_n", "load_outer_n", "contact_angle_inner_deg", "contact_angle_outer_deg",
-//! "orbital_speed_rad_s", "spin_speed_rad_s", "film_central_inner_m", "outer_control" (this
-//! ball's controlling race is the outer), "peak_pressure_inner_pa", "peak_pressure_outer_pa",
-//! "semi_axes_inner_m", "semi_axes_outer_m" ([a, b] of the Hertz ellipse)}], "life": {...},
+//! "orbital_speed_rad_s", "spin_speed_rad_s", "film_central_inner_m", "film_minimum_inner_m",
+//! "film_central_outer_m", "film_minimum_outer_m", "spin_to_roll_inner", "spin_to_roll_outer",
+//! "outer_control" (this ball's controlling race is the outer), "peak_pressure_inner_pa",
+//! "peak_pressure_outer_pa", "semi_axes_inner_m", "semi_axes_outer_m" ([a, b] of the Hertz
+//! ellipse)}], "life": {...},
 //! "friction": {...}, "life_friction_note"}, and for a deep-groove bearing only "deep_groove":
 //! {"radial_clearance_m", "free_contact_angle_deg" (from the clearance), "axial_play_m"} (life and friction: [`QuasiStaticOutputs`],
-//! docs/life-friction.md; null when not rated, the note says why). `film_central_inner_m` is
-//! the Hamrock–Dowson central film (notes §4.1) at the inner contact, null for an unloaded ball.
+//! docs/life-friction.md; null when not rated, the note says why). The films are the
+//! Hamrock–Dowson central and minimum films (notes §4.1, isothermal, fully flooded, pure
+//! rolling) of each contact at its load and entrainment speed with the bearing's lubricant, null
+//! for an unloaded contact, 0 at rest; `spin_to_roll_*` is ω_s/ω_roll of the ball relative to
+//! that ring (spin about the contact normal from the ball centre into the ring, signed, over the
+//! rolling speed; 0 at rest; 0 at the controlling race under outer or inner control), both from
+//! [`crate::ball_contacts`].
 //!
 //! With `--traction`, a dynamic bearing under a pure axial load is solved instead without a
 //! raceway-control hypothesis, its friction from the scene's traction law
@@ -66,6 +73,11 @@ pub(super) fn bearing_json(
             "orbital_speed_rad_s": b.orbital_speed,
             "spin_speed_rad_s": b.spin_speed,
             "film_central_inner_m": b.film_central_inner,
+            "film_minimum_inner_m": b.film_minimum_inner,
+            "film_central_outer_m": b.film_central_outer,
+            "film_minimum_outer_m": b.film_minimum_outer,
+            "spin_to_roll_inner": b.spin_to_roll_inner,
+            "spin_to_roll_outer": b.spin_to_roll_outer,
             "outer_control": b.outer_control,
             "peak_pressure_inner_pa": b.peak_pressure_inner,
             "peak_pressure_outer_pa": b.peak_pressure_outer,
