@@ -104,7 +104,8 @@ fn unbalance<'py>(
 /// Static deflection: (the JSON `raceway static --json` prints, static.csv text).
 #[pyfunction]
 fn statics(py: Python<'_>, scene: SceneSpec, speed: &str) -> PyResult<(String, String)> {
-    let (r, v, _) = py.detach(|| scene.load().and_then(|l| static_of(&l, speed))).map_err(|e| to_py(py, e))?;
+    let (r, v, _) =
+        py.detach(|| scene.load().and_then(|l| static_of(&l, speed))).map_err(|e| to_py(py, e))?;
     let text = serde_json::to_string_pretty(&v).map_err(|e| to_py(py, e.into()))?;
     Ok((text, r.to_csv()))
 }

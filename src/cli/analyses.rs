@@ -250,7 +250,10 @@ pub fn static_result(loaded: &LoadedScene, speed: &str) -> Result<StaticResult> 
 /// The static deflection at `speed`, the object `raceway static --json` prints (with each
 /// bearing's state at the solution and the warnings) and the warnings; the Python package's
 /// `Scene.static()` calls it too.
-pub fn static_of(loaded: &LoadedScene, speed: &str) -> Result<(StaticResult, serde_json::Value, Vec<String>)> {
+pub fn static_of(
+    loaded: &LoadedScene,
+    speed: &str,
+) -> Result<(StaticResult, serde_json::Value, Vec<String>)> {
     let r = static_result(loaded, speed)?;
     let (states, warnings) = super::system_states::bearing_states(loaded, &r)?;
     let v = super::system_states::static_json(&r, &states, &warnings)?;
