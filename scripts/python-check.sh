@@ -31,9 +31,24 @@ fi
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
     "maturin>=1.16,<1.17" numpy pytest matplotlib || fail "pip could not install maturin, numpy, pytest, matplotlib"
 export VIRTUAL_ENV=$venv PATH=$venv/bin:$PATH
-(cd python && maturin develop --quiet) || fail "maturin develop could not build the package"
+# The build reuses the test build's crates only while python/Cargo.toml names the features the
+# workspace unifies (its "feature alignment"); say so when that list has gone stale.
+stale=$("$python" - <<'PY'
+import subprocess
+def tree(*sel):
+    out = subprocess.run(["cargo", "tree", "-e", "features", "--prefix", "none", "-f", "{p} {f}", *sel],
+                         capture_output=True, text=True, check=True).stdout
+    return {" ".join(l.split()[:2]): l.replace(" (*)", "").split()[2:3]
+            for l in out.splitlines() if " v" in l and not l.startswith(("raceway", "["))}
+py, ws = tree("-p", "raceway-python"), tree("--workspace")
+print(" ".join(k for k in sorted(py) if k in ws and py[k] != ws[k]))
+PY
+) || stale="(cargo tree failed)"
+[ -z "$stale" ] || echo "python-check: WARNING: python/Cargo.toml's feature alignment is stale ($stale): the build recompiles shared crates" >&2
+(cd python && maturin develop 2> "$venv/build.log") || { cat "$venv/build.log" >&2; fail "maturin develop could not build the package"; }
+compiled=$(grep -c '^ *Compiling' "$venv/build.log" || true)
 built=$(date +%s)
 cd python
 MPLBACKEND=Agg RACEWAY_SCENES=$root/scenes "$venv/bin/python" -m pytest -q tests --doctest-modules raceway \
     || fail "the pytest suite of python/ failed"
-echo "python-check: passed (setup and build $((built - started)) s, tests $(($(date +%s) - built)) s)"
+echo "python-check: passed (setup and build $((built - started)) s, $compiled crates compiled, tests $(($(date +%s) - built)) s)"
