@@ -6,9 +6,11 @@
 //! errors and failed runs are fine: they are the clear answers the caps and checks give.
 //!
 //! Each input's work is bounded as a short test run's: its duration is cut to 2 ms, its records
-//! capped at 50 MB (`output.max_size`) and its steps at 5000 per output interval
+//! capped at 50 MB (`output.max_size`) and its steps at 1000 per output interval
 //! (`simulation.max_steps`), so what is left slow is a hang, not a long or stiff scene the caps
-//! would stop.
+//! would stop. The step cap is set well below what the 10 s watchdog allows on a quiet machine:
+//! a crawling dynamic bearing system (a 1 m unbalance on the Table-2 rotor) spends ~1.7 ms of
+//! debug-build CPU per step, so 5000 steps (8.7 s) passed or failed with the machine's load.
 //!
 //! In CI it runs for `RACEWAY_FUZZ_SECONDS` (default 20) seconds; the longer documented run is
 //! `RACEWAY_FUZZ_SECONDS=600 cargo test --release --test fuzz_scenes -- --nocapture`
@@ -214,11 +216,11 @@ fn mutated_shipped_scenes_never_panic_hang_or_abort() {
             // the scene as mutated, its work bounded as a short test run's: duration cut to 2 ms
             // when longer (shipped scenes run for seconds; a mutated shorter duration stays),
             // records capped at 50 MB (a mutated rate of 1 GHz is then refused by the cap, as a
-            // 1e12 Hz one is by the default cap), at most 5000 steps per output interval
+            // 1e12 Hz one is by the default cap), at most 1000 steps per output interval
             let fixed = [
                 Override { path: "output.checkpoint".into(), value: "\"1000 s\"".into() },
                 Override { path: "output.max_size".into(), value: "\"50 MB\"".into() },
-                Override { path: "simulation.max_steps".into(), value: "5000".into() },
+                Override { path: "simulation.max_steps".into(), value: "1000".into() },
             ];
             let dir = tmp.path().to_path_buf();
             let scene = LoadedScene::from_str(&text, name, dir.clone(), &fixed).map(|s| {
