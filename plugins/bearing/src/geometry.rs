@@ -263,7 +263,7 @@ impl BearingGeometry {
         hertz: HertzMethod,
     ) -> Result<Self, GeometryError> {
         let z = spec.ball_count;
-        let (d, _) = check_element_ring("ball", z, spec.ball_diameter.value(), spec.pitch_diameter.value())?;
+        let (d, dm) = check_element_ring("ball", z, spec.ball_diameter.value(), spec.pitch_diameter.value())?;
         let (fi, fo) = (spec.inner_conformity, spec.outer_conformity);
         for (key, f) in [("geometry.inner_conformity", fi), ("geometry.outer_conformity", fo)] {
             if !(f > 0.5 && f.is_finite()) {
@@ -279,103 +279,11 @@ impl BearingGeometry {
             }
         }
         let a0 = (fi + fo - 1.0) * d;
-        if spec.radial_clearance.is_some() {
-            return Self::deep_groove(spec, cage, ball_material, race_material, lubricant, hertz);
-        }
-        let alpha0 = match (spec.contact_angle, spec.diametral_clearance) {
-            (Some(a), None) => {
-                let a = a.value();
-                if !(0.0..PI / 2.0).contains(&a) {
-                    return Err(err(
-                        "geometry.contact_angle",
-                        format!("the free contact angle must lie in [0°, 90°), found {:.3}°", a.to_degrees()),
-                    ));
-                }
-                a
-            }
-            (None, Some(pd)) => {
-                let pd = pd.value();
-                if !(pd >= 0.0 && pd < 4.0 * a0) {
-                    return Err(err(
-                        "geometry.diametral_clearance",
-                        format!(
-                            "needs 0 ≤ P_d < 4 A0 = {:.4} mm (cos α0 = 1 − P_d/(2A0)), found {:.4} mm",
-                            4.0 * a0 * 1e3,
-                            pd * 1e3
-                        ),
-                    ));
-                }
-                (1.0 - pd / (2.0 * a0)).acos()
-            }
-            _ => {
-                return Err(err(
-                    "geometry",
-                    "give exactly one of `contact_angle` (e.g. \"15 deg\") or `diametral_clearance` (e.g. \"0.05 mm\")",
-                ));
-            }
+        let (alpha0, deep_groove, (ci, co)) = if spec.radial_clearance.is_some() {
+            Self::deep_groove(spec, a0)?
+        } else {
+            Self::angular(spec, a0)?
         };
-        let ci = spec.inner_race_clearance.map_or(0.0, |c| c.value());
-        let co = spec.outer_race_clearance.map_or(0.0, |c| c.value());
-        Self::derive(spec, (alpha0, None), (ci, co), cage, ball_material, race_material, lubricant, hertz)
-    }
-
-    /// A deep-groove bearing ([`crate::deep_groove`]): nominal angle 0, the race clearances
-    /// holding P_d/2.
-    fn deep_groove(
-        spec: &GeometrySpec,
-        cage: Option<&CageSpec>,
-        ball_material: Option<&MaterialSpec>,
-        race_material: Option<&MaterialSpec>,
-        lubricant: Option<LubricantSpec>,
-        hertz: HertzMethod,
-    ) -> Result<Self, GeometryError> {
-        let others = [
-            ("geometry.contact_angle", spec.contact_angle.is_some()),
-            ("geometry.diametral_clearance", spec.diametral_clearance.is_some()),
-            ("geometry.inner_race_clearance", spec.inner_race_clearance.is_some()),
-            ("geometry.outer_race_clearance", spec.outer_race_clearance.is_some()),
-        ];
-        if let Some((key, _)) = others.iter().find(|(_, given)| *given) {
-            return Err(err(
-                key,
-                "a deep-groove bearing (`radial_clearance`) takes its free contact angle from the clearance: \
-                 give `radial_clearance` alone",
-            ));
-        }
-        let d = spec.ball_diameter.value();
-        let (fi, fo) = (spec.inner_conformity, spec.outer_conformity);
-        let pd = spec.radial_clearance.map_or(0.0, |c| c.value());
-        let (groove, clearance) = DeepGroove::new(pd, (fi + fo - 1.0) * d, (fi - 0.5) * d, (fo - 0.5) * d)
-            .map_err(|m| err("geometry.radial_clearance", m))?;
-        Self::derive(
-            spec,
-            (0.0, Some(groove)),
-            clearance,
-            cage,
-            ball_material,
-            race_material,
-            lubricant,
-            hertz,
-        )
-    }
-
-    /// The checks and derived quantities shared by both kinds, given the nominal angle (and the
-    /// deep groove) and the race clearances.
-    #[allow(clippy::too_many_arguments)]
-    fn derive(
-        spec: &GeometrySpec,
-        (alpha0, deep_groove): (f64, Option<DeepGroove>),
-        (ci, co): (f64, f64),
-        cage: Option<&CageSpec>,
-        ball_material: Option<&MaterialSpec>,
-        race_material: Option<&MaterialSpec>,
-        lubricant: Option<LubricantSpec>,
-        hertz: HertzMethod,
-    ) -> Result<Self, GeometryError> {
-        let z = spec.ball_count;
-        let (d, dm) = check_element_ring("ball", z, spec.ball_diameter.value(), spec.pitch_diameter.value())?;
-        let (fi, fo) = (spec.inner_conformity, spec.outer_conformity);
-        let a0 = (fi + fo - 1.0) * d;
         for (key, c, f) in
             [("geometry.inner_race_clearance", ci, fi), ("geometry.outer_race_clearance", co, fo)]
         {
@@ -457,6 +365,73 @@ impl BearingGeometry {
             g.outer_table[n] = g.contact(false, c).map_err(|e| err("geometry", e.to_string()))?.stiffness;
         }
         Ok(g)
+    }
+
+    /// An angular-contact bearing's free contact angle (given, or from the diametral clearance)
+    /// and its race clearances; `a0` is the curvature-centre distance.
+    fn angular(spec: &GeometrySpec, a0: f64) -> Result<(f64, Option<DeepGroove>, (f64, f64)), GeometryError> {
+        let alpha0 = match (spec.contact_angle, spec.diametral_clearance) {
+            (Some(a), None) => {
+                let a = a.value();
+                if !(0.0..PI / 2.0).contains(&a) {
+                    return Err(err(
+                        "geometry.contact_angle",
+                        format!("the free contact angle must lie in [0°, 90°), found {:.3}°", a.to_degrees()),
+                    ));
+                }
+                a
+            }
+            (None, Some(pd)) => {
+                let pd = pd.value();
+                if !(pd >= 0.0 && pd < 4.0 * a0) {
+                    return Err(err(
+                        "geometry.diametral_clearance",
+                        format!(
+                            "needs 0 ≤ P_d < 4 A0 = {:.4} mm (cos α0 = 1 − P_d/(2A0)), found {:.4} mm",
+                            4.0 * a0 * 1e3,
+                            pd * 1e3
+                        ),
+                    ));
+                }
+                (1.0 - pd / (2.0 * a0)).acos()
+            }
+            _ => {
+                return Err(err(
+                    "geometry",
+                    "give exactly one of `contact_angle` (e.g. \"15 deg\") or `diametral_clearance` (e.g. \"0.05 mm\")",
+                ));
+            }
+        };
+        let ci = spec.inner_race_clearance.map_or(0.0, |c| c.value());
+        let co = spec.outer_race_clearance.map_or(0.0, |c| c.value());
+        Ok((alpha0, None, (ci, co)))
+    }
+
+    /// A deep-groove bearing ([`crate::deep_groove`]): nominal angle 0, the race clearances
+    /// holding P_d/2.
+    fn deep_groove(
+        spec: &GeometrySpec,
+        a0: f64,
+    ) -> Result<(f64, Option<DeepGroove>, (f64, f64)), GeometryError> {
+        let others = [
+            ("geometry.contact_angle", spec.contact_angle.is_some()),
+            ("geometry.diametral_clearance", spec.diametral_clearance.is_some()),
+            ("geometry.inner_race_clearance", spec.inner_race_clearance.is_some()),
+            ("geometry.outer_race_clearance", spec.outer_race_clearance.is_some()),
+        ];
+        if let Some((key, _)) = others.iter().find(|(_, given)| *given) {
+            return Err(err(
+                key,
+                "a deep-groove bearing (`radial_clearance`) takes its free contact angle from the clearance: \
+                 give `radial_clearance` alone",
+            ));
+        }
+        let d = spec.ball_diameter.value();
+        let (fi, fo) = (spec.inner_conformity, spec.outer_conformity);
+        let pd = spec.radial_clearance.map_or(0.0, |c| c.value());
+        let (groove, clearance) = DeepGroove::new(pd, a0, (fi - 0.5) * d, (fo - 0.5) * d)
+            .map_err(|m| err("geometry.radial_clearance", m))?;
+        Ok((0.0, Some(groove), clearance))
     }
 
     fn check_cage(c: &CageSpec, z: usize, d: f64, dm: f64) -> Result<Cage, GeometryError> {
