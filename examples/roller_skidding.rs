@@ -1,8 +1,11 @@
 //! Cage slip (skidding) of the dynamic roller bearing against radial load at speed (issue 14
 //! "Show"): `scenes/crb-dynamic.toml` at 10000 rpm under radial loads from 2000 N down to 50 N,
 //! each run 4 ms from the quasi-static state; the cage slip 1 − ω_c/ω_c,kin is the mean over the
-//! last half (ω_c,kin = ω_i (1 − γ)/2). Writes `skidding.csv` and `skidding.png` into the folder
-//! given (default `out/roller-skidding`):
+//! last half (ω_c,kin = ω_i (1 − γ)/2), for the scene's roller-guided cage and for the same cage
+//! riding on the outer ring's ribs (`roller_skid::OUTER_LAND`). Writes `skidding.csv` and
+//! `skidding.png` into the folder given (default `out/roller-skidding`), and the cage slip
+//! against time of two 40 ms runs (50 N with the outer-land cage, 2000 N roller-guided:
+//! `skidding-history.csv`, `skidding-history.png`) which show that 4 ms is not the steady state:
 //!
 //!   cargo run --example roller_skidding -- out/roller-skidding
 
@@ -12,20 +15,22 @@ mod common;
 mod roller_skid;
 
 use raceway::plot::Chart;
-use roller_skid::cage_slip;
+use roller_skid::{OUTER_LAND, cage_slip, slip_history};
 use std::path::PathBuf;
 
 fn main() {
     let dir = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "out/roller-skidding".into()));
     std::fs::create_dir_all(&dir).expect("output folder");
     let loads = [2000.0, 1000.0, 500.0, 200.0, 100.0, 50.0];
-    let mut csv = String::from("radial_load_n,cage_slip\n");
-    let mut slips = Vec::new();
+    let mut csv = String::from("radial_load_n,cage_slip_roller_guided,cage_slip_outer_land\n");
+    let (mut roller, mut land) = (Vec::new(), Vec::new());
     for &f in &loads {
-        let s = cage_slip(f, 4.0);
-        println!("{f:7.0} N  cage slip {:.3} %", 100.0 * s);
-        csv.push_str(&format!("{f},{s:.6e}\n"));
-        slips.push(100.0 * s);
+        let a = cage_slip(f, 4.0, &[]);
+        let b = cage_slip(f, 4.0, &[OUTER_LAND]);
+        println!("{f:7.0} N  cage slip {:.3} % roller-guided, {:.3} % outer land", 100.0 * a, 100.0 * b);
+        csv.push_str(&format!("{f},{a:.6e},{b:.6e}\n"));
+        roller.push(100.0 * a);
+        land.push(100.0 * b);
     }
     std::fs::write(dir.join("skidding.csv"), csv).expect("csv");
     Chart::new(
@@ -33,9 +38,32 @@ fn main() {
         "radial load (N)",
         "cage slip (%)",
     )
-    .line("1 − ω_c/ω_c,kin", loads.to_vec(), slips.clone())
-    .points("runs", loads.to_vec(), slips)
+    .line("roller-guided cage", loads.to_vec(), roller.clone())
+    .points("roller-guided runs", loads.to_vec(), roller)
+    .line("outer-land-riding cage", loads.to_vec(), land.clone())
+    .points("outer-land runs", loads.to_vec(), land)
     .save_png(&dir.join("skidding.png"), 900, 560)
     .expect("png");
     println!("wrote {}", dir.join("skidding.png").display());
+    // 1 ms means of two long runs
+    let mut chart =
+        Chart::new("Cage slip against time at 10000 rpm (1 ms means)", "time (ms)", "cage slip (%)");
+    let mut csv = String::from("case,time_ms,cage_slip\n");
+    for (label, load, extra) in
+        [("50 N, outer-land cage", 50.0, vec![OUTER_LAND]), ("2000 N, roller-guided", 2000.0, vec![])]
+    {
+        let h = slip_history(load, 40.0, &extra);
+        let (mut t, mut s) = (Vec::new(), Vec::new());
+        for w in h.chunks(20) {
+            let m = w.iter().map(|x| x.1).sum::<f64>() / w.len() as f64;
+            t.push(1e3 * w.iter().map(|x| x.0).sum::<f64>() / w.len() as f64);
+            s.push(100.0 * m);
+            csv.push_str(&format!("{label},{:.3},{m:.6e}\n", t[t.len() - 1]));
+        }
+        println!("{label}: slip {:.3} % over the last ms of 40", s[s.len() - 1]);
+        chart = chart.line(label, t, s);
+    }
+    std::fs::write(dir.join("skidding-history.csv"), csv).expect("csv");
+    chart.save_png(&dir.join("skidding-history.png"), 900, 560).expect("png");
+    println!("wrote {}", dir.join("skidding-history.png").display());
 }

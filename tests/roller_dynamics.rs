@@ -117,7 +117,7 @@ fn frictionless_undamped_roller_bearing_conserves_energy() {
         "simulation.atol={length=\"1e-12 m\", velocity=\"1e-9 m/s\", angular_velocity=\"1e-7 rad/s\", spin=\"1e-6 rad/s\"}",
         "crb.dynamics.traction={type=\"none\"}",
         "crb.dynamics.damping_ratio=0.0",
-        "crb.dynamics.pocket={friction=0.0, damping_ratio=0.0}",
+        "crb.dynamics.pocket={friction=0.0, damping_ratio=0.0, film=\"none\"}",
         "crb.dynamics.drag={coefficient=0.0}",
     ]);
     let (worst, e0, stats) = common::energy_drift(&loaded, 5e-5);
@@ -126,22 +126,33 @@ fn frictionless_undamped_roller_bearing_conserves_energy() {
 }
 
 /// "Show": the cage slips more behind its kinematic speed as the radial load falls at speed (the
-/// classic skidding trend; `cargo run --example roller_skidding` draws the whole curve). At
-/// 10000 rpm, 4 ms runs: 2000 N against 50 N, with this model's values as regressions. The
-/// magnitude is far below the skidding of published high-speed tests (VALIDATION.md says so).
+/// classic skidding trend; `cargo run --example roller_skidding` draws the whole curve), with the
+/// scene's roller-guided cage and with the cage riding on the outer ring's ribs
+/// (`roller_skid::OUTER_LAND`: the land film's drag). At 10000 rpm, 4 ms runs, mean over the
+/// last 2 ms: 2000 N against 50 N, with this model's values as regressions. 4 ms is a transient
+/// (the cage is still slowing down: 40 ms runs reach several per cent, VALIDATION.md), so the
+/// values are regressions of the model, not its steady skidding.
 #[test]
 fn cage_slip_rises_as_the_radial_load_falls_at_speed() {
-    let heavy = roller_skid::cage_slip(2000.0, 4.0);
-    let light = roller_skid::cage_slip(50.0, 4.0);
-    eprintln!(
-        "measured at {} rpm: cage slip {:.4} % at 2000 N, {:.4} % at 50 N",
-        roller_skid::RPM,
-        100.0 * heavy,
-        100.0 * light
-    );
-    assert!(light > heavy + 5e-4, "slip {light} at 50 N against {heavy} at 2000 N");
+    let mut slips = Vec::new();
+    for (cage, extra) in [("roller-guided", vec![]), ("outer land", vec![roller_skid::OUTER_LAND])] {
+        let heavy = roller_skid::cage_slip(2000.0, 4.0, &extra);
+        let light = roller_skid::cage_slip(50.0, 4.0, &extra);
+        eprintln!(
+            "measured at {} rpm, {cage}: cage slip {:.4} % at 2000 N, {:.4} % at 50 N",
+            roller_skid::RPM,
+            100.0 * heavy,
+            100.0 * light
+        );
+        assert!(light > heavy + 1e-3, "{cage}: slip {light} at 50 N against {heavy} at 2000 N");
+        slips.push((heavy, light));
+    }
+    // the land's drag slows the lightly loaded cage further
+    assert!(slips[1].1 > slips[0].1 + 1e-3, "{slips:?}");
     // regression (this model, 2026-12-17)
-    assert!((heavy - 1.691e-3).abs() < 5e-6 && (light - 2.326e-3).abs() < 5e-6, "{heavy} {light}");
+    for ((h, l), (rh, rl)) in slips.iter().zip([(3.648e-3, 4.930e-3), (3.731e-3, 7.337e-3)]) {
+        assert!((h - rh).abs() < 2e-6 && (l - rl).abs() < 2e-6, "{h} {l}");
+    }
 }
 
 /// Item 5: the spindle scene runs with its rear bearing dynamic (the `--set` of the scene's

@@ -50,6 +50,25 @@ fn quasistatic_json_of_the_spindle_rear_bearing() {
     assert!((f(b, "cage_speed_rad_s") - 833.029).abs() < 1e-3);
     let kyy = b["stiffness"][1][1].as_f64().unwrap();
     assert!((kyy / 1.5147e9 - 1.0).abs() < 1e-4, "{kyy}");
+    // the half-space pressure along the most loaded roller (roller 0 on the load line): its
+    // strips carry that roller's inner load, w_i = 2πR p_i²/E′ (2D Hertz) summed over l/30
+    let e = &b["edge_pressure"];
+    assert_eq!(e["roller"].as_u64(), Some(0));
+    let p: Vec<f64> =
+        e["pressure_mpa"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap() * 1e6).collect();
+    assert_eq!(p.len(), 30);
+    assert_eq!(rollers[0]["edge_pressure_mpa"], e["pressure_mpa"]);
+    let (r, ep) = (4.5e-3 * (1.0 - 9.0 / 77.5), 208e9 / (1.0 - 0.09));
+    let carried: f64 = p.iter().map(|p| 2.0 * std::f64::consts::PI * r * p * p / ep * 9e-3 / 30.0).sum();
+    eprintln!(
+        "measured: edge pressure peak {:.2} MPa, middle {:.2} MPa, strips carry {carried:.4} N of {:.4} N",
+        f(e, "peak_mpa"),
+        f(e, "centre_mpa"),
+        f(&rollers[0], "load_inner_n")
+    );
+    assert!((carried / f(&rollers[0], "load_inner_n") - 1.0).abs() < 1e-6, "{carried}");
+    // regression (this solver, 2026-12-17): a Lundberg roller below its design load peaks in the middle
+    assert!((f(e, "peak_mpa") - 467.88).abs() < 0.01 && f(e, "peak_mpa") == f(e, "centre_mpa"));
 }
 
 /// The component's `[[component]]` table `i` of a loaded scene.

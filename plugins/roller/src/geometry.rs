@@ -119,6 +119,13 @@ pub struct CageSpec {
     /// Diametral clearance between cage and its land (land-riding cages).
     #[serde(default)]
     pub guide_clearance: Option<Length>,
+    /// Diameter of the cage's guide surface (land-riding cages in the dynamic model): its
+    /// outside diameter on an outer-ring land, its bore on an inner-ring land.
+    #[serde(default)]
+    pub land_diameter: Option<Length>,
+    /// Axial width of the guide surface (land-riding cages in the dynamic model).
+    #[serde(default)]
+    pub land_width: Option<Length>,
 }
 
 /// The rolling geometry as a scene writes it (table `geometry` of the component).
@@ -299,9 +306,12 @@ impl RollerGeometry {
             .map_err(|(key, m)| err(&format!("geometry.profile.{key}"), m))?;
         let slices = Slices::new(l, n, k, &drop);
         let cage = cage.copied().unwrap_or_default();
-        for (key, v) in
-            [("cage.pocket_clearance", cage.pocket_clearance), ("cage.guide_clearance", cage.guide_clearance)]
-        {
+        for (key, v) in [
+            ("cage.pocket_clearance", cage.pocket_clearance),
+            ("cage.guide_clearance", cage.guide_clearance),
+            ("cage.land_diameter", cage.land_diameter),
+            ("cage.land_width", cage.land_width),
+        ] {
             if let Some(v) = v {
                 positive(key, v.value())?;
             }

@@ -9,7 +9,9 @@
 //! - [`component`]: the scene component `cylindrical_roller_bearing`;
 //! - [`output`]: the quasi-static JSON and table of `raceway quasistatic`;
 //! - [`dynamics`]: the dynamic bearing (every roller and the cage as 6-DOF bodies, sliced
-//!   roller–race contacts with traction and film, end–flange, pocket and drag elements).
+//!   roller–race contacts with traction and film, end–flange, pocket, land and drag elements);
+//! - [`edge_pressure`]: the pressure along one roller–race contact on an elastic half-space
+//!   (influence coefficients: the edge stress the independent slices cannot show).
 //!
 //! What it shares rather than copies: the lubricant table, line-contact film and slice laws
 //! (`raceway_tribology`), the ring load/displacement tables, `RingDof`/`Operating`, the thrust
@@ -19,6 +21,7 @@
 
 pub mod component;
 pub mod dynamics;
+pub mod edge_pressure;
 pub mod geometry;
 pub mod model;
 pub mod output;

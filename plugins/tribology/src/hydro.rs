@@ -148,6 +148,21 @@ impl PocketHydrodynamics for BreweHamrock {
     }
 }
 
+/// Isoviscous-rigid line contact of a cylinder of radius `radius` on a plane over the length
+/// `length` (Martin 1916, in Hamrock's *Fundamentals of Fluid Film Lubrication*:
+/// H_min = 4.9·U/W′ with U = η0·ũ/(E′R), W′ = w′/(E′R)), inverted for the repulsive force
+/// F = 4.9·η0·|ũ|·R·l/h (N) at the film h (m, > 0) and the mean entrainment speed ũ (m/s): the
+/// film between a roller and its flat pocket wall (the roller bearing's pockets).
+pub fn rigid_cylinder_wedge_force(
+    radius: f64,
+    length: f64,
+    viscosity: f64,
+    entrainment_speed: f64,
+    h: f64,
+) -> f64 {
+    4.9 * viscosity * entrainment_speed.abs() * radius * length / h
+}
+
 /// No pocket film (scene tag `"none"`): the ball meets the pocket only by contact.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -416,6 +431,41 @@ mod tests {
 
     fn rel(a: f64, b: f64) -> f64 {
         (a - b).abs() / b.abs()
+    }
+
+    /// Martin's 4.9 from the Reynolds equation integrated in the test: a rigid cylinder on a
+    /// plane, gap h = h0 (1 + X²) with x = X √(2 R h0), dp/dx = 12 η ũ (h − h_c)/h³ from p = 0 far
+    /// upstream to the Reynolds exit X_c where p = dp/dx = 0 (found by bisection); then
+    /// w′ = 24 η ũ R/h0 ∫∫ (s² − X_c²)/(1 + s²)³ ds dX. The constant 4.9 is Martin's rounding of
+    /// 4.896 (Hamrock), so the tolerance is 0.2 %.
+    #[test]
+    fn rigid_cylinder_film_matches_a_reynolds_integration() {
+        let dx = 1e-4;
+        let pressure_end = |xc: f64| {
+            // ∫ from −50 of (s² − X_c²)/(1 + s²)³ ds up to X_c, and its integral: (P(X_c), ∫P)
+            let (mut x, mut p, mut w) = (-50.0, 0.0, 0.0);
+            while x < xc {
+                let h = dx.min(xc - x);
+                let m = x + 0.5 * h;
+                let dp = (m * m - xc * xc) / (1.0 + m * m).powi(3);
+                w += (p + 0.5 * dp * h) * h;
+                p += dp * h;
+                x += h;
+            }
+            (p, w)
+        };
+        let (mut lo, mut hi) = (0.1, 1.0);
+        for _ in 0..50 {
+            let mid = 0.5 * (lo + hi);
+            if pressure_end(mid).0 > 0.0 { lo = mid } else { hi = mid }
+        }
+        let xc = 0.5 * (lo + hi);
+        let (_, w) = pressure_end(xc);
+        let (r, l, eta, u, h0) = (5.5e-3, 2.0e-3, 0.02, 7.0, 3.0e-6);
+        let reynolds = 24.0 * eta * u * r / h0 * w * l;
+        let martin = rigid_cylinder_wedge_force(r, l, eta, u, h0);
+        assert!((xc - 0.4751).abs() < 2e-3, "Reynolds exit {xc}");
+        assert!(rel(martin, reynolds) < 2e-3, "{martin} against {reynolds} (4.9 against {})", 24.0 * w);
     }
 
     #[test]

@@ -58,7 +58,7 @@ impl BallBearingComponent {
     pub fn quasistatic_outputs(&self, s: &QuasiStaticSolution) -> Result<QuasiStaticOutputs, GeometryError> {
         let g = self.geometry()?;
         self.check_life_friction(&g)?;
-        let guide = self.dynamics.as_ref().map_or(Guide::Outer, |d| d.land.guide);
+        let guide = self.dynamics.as_ref().map_or(Guide::Outer, |d| d.land.guide.unwrap_or_default());
         let life = bearing_life(&g, s, &self.life);
         let friction = bearing_friction(&g, s, &self.friction, self.friction_traction(&g).as_ref(), guide);
         let note = match (&life, &friction) {

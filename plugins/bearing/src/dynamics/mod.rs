@@ -142,9 +142,10 @@ pub enum Guide {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LandSpec {
-    /// Guiding ring: "outer" (default) or "inner".
-    #[serde(default)]
-    pub guide: Guide,
+    /// Guiding ring: "outer" (default) or "inner". (The roller bearing takes its guiding ring
+    /// from its `cage.guidance` and accepts here only the same ring.)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guide: Option<Guide>,
     /// Axial strips of the guide surface (default 4).
     #[serde(default = "default_land_strips")]
     pub strips: usize,
@@ -165,7 +166,7 @@ pub struct LandSpec {
 impl Default for LandSpec {
     fn default() -> Self {
         LandSpec {
-            guide: Guide::Outer,
+            guide: None,
             strips: default_land_strips(),
             hydrodynamics: default_land_law(),
             friction: default_cage_friction(),

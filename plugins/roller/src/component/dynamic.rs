@@ -13,12 +13,14 @@
 use super::RollerBearingComponent;
 use crate::dynamics::drag::RollerDrag;
 use crate::dynamics::flange::RollerFlangeContact;
+use crate::dynamics::land::RollerCageLand;
 use crate::dynamics::pocket::RollerPocketContact;
 use crate::dynamics::race::RollerRaceContact;
 use crate::dynamics::{PreparedRollerDynamics, RollerBodies};
+use crate::geometry::CageGuidance;
 use raceway_bearing::component::{RingMount, add_inner_ring, declare};
-use raceway_bearing::dynamics::RingFrame;
 use raceway_bearing::dynamics::race::Race;
+use raceway_bearing::dynamics::{Guide, RingFrame};
 use raceway_bearing::quasistatic::{Operating, RingDof};
 use raceway_core::body::RigidBody;
 use raceway_core::fem::material::Material;
@@ -149,6 +151,42 @@ impl RollerBearingComponent {
             bodies.clone(),
             e_cage,
         )?));
+        let outer_land = match g.cage.guidance {
+            CageGuidance::Roller => None,
+            CageGuidance::InnerLand => Some(false),
+            CageGuidance::OuterLand => Some(true),
+        };
+        match (outer_land, dy.land.guide) {
+            (Some(outer), Some(guide)) if outer != (guide == Guide::Outer) => {
+                return Err(BuildError::at(
+                    "dynamics.land.guide",
+                    "must name the ring of `cage.guidance` (or be left out: the guidance decides)",
+                ));
+            }
+            (None, Some(_)) => {
+                return Err(BuildError::at(
+                    "dynamics.land.guide",
+                    "the cage is roller-guided (`cage.guidance = \"roller\"`): it has no land",
+                ));
+            }
+            _ => {}
+        }
+        if let Some(outer) = outer_land {
+            let ring = &g.race_material;
+            let e_land = effective_modulus(
+                cage_material.youngs_modulus.value(),
+                cage_material.poisson_ratio,
+                ring.youngs_modulus.value(),
+                ring.poisson_ratio,
+            );
+            b.add_element(Box::new(RollerCageLand::new(
+                format!("{n}.land"),
+                p.clone(),
+                bodies.clone(),
+                outer,
+                e_land,
+            )?));
+        }
         b.add_element(Box::new(RollerDrag::new(format!("{n}.drag"), p.clone(), bodies)?));
         b.declare(self.dynamic_declarations(node_name, g.roller_count, g.roller_diameter / g.pitch_diameter));
         Ok(())

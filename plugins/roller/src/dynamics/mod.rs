@@ -17,29 +17,32 @@
 //!   the source of the skew moment;
 //! - [`pocket::RollerPocketContact`] (`roller_pocket_contact`): the pocket walls (planes normal
 //!   to the cage's circumferential direction, `cage.pocket_clearance` wider than the roller)
-//!   against both ends of the roller's effective length, line contact with damping and friction
-//!   (pocket films are left out: the ball bearing's Brewe–Hamrock film is a ball-in-cylinder law);
+//!   against both ends of the roller's effective length: the isoviscous-rigid film of a cylinder
+//!   on a plane (Martin, `raceway_tribology::hydro::rigid_cylinder_wedge_force`) on both walls at
+//!   any clearance, and where a wall is reached the line contact with damping and friction;
+//! - [`land::RollerCageLand`] (`roller_cage_land`, land-riding cages only,
+//!   `cage.guidance = "inner_land"`/`"outer_land"`): the ball bearing's guide land
+//!   (`raceway_bearing::dynamics::land::LandGuide`: short journal-bearing film with its Petroff
+//!   drag, line contact where it touches) on the ring the guidance names;
 //! - [`drag::RollerDrag`] (`roller_drag`): the oil–air drag of each roller's orbital motion,
 //!   ½ ρ_e C_D D l_t v² (physics-notes-2 §4.4's mixture; C_D of a cylinder in cross flow, a scene
-//!   value) — what makes the cage skid at light load.
-//!
-//! A land-riding cage (`cage.guidance = "inner_land"`/`"outer_land"`) is guided by the rollers in
-//! this model (the land is not yet modelled for rollers; written in docs/roller.md).
+//!   value).
 //!
 //! Conservation: every normal force is the gradient of the potential the element reports (slice
 //! forces act at the slice centre on the roller axis along the ring's radial direction through
 //! it, flange forces at the end-sphere centre along the cone's normal), so a frictionless,
-//! undamped bearing conserves energy (tested).
+//! undamped bearing without films (pocket film `none`, roller-guided cage) conserves energy (tested).
 
 pub mod drag;
 pub mod flange;
+pub mod land;
 pub mod pocket;
 pub mod race;
 
 use crate::geometry::{RollerEndSpec, RollerGeometry};
-use raceway_bearing::dynamics::{InitialSpec, RingFrame, RingInertia, default_traction};
+use raceway_bearing::dynamics::{InitialSpec, LandSpec, RingFrame, RingInertia, default_traction};
 use raceway_core::fem::material::MaterialSpec;
-use raceway_core::units::Velocity;
+use raceway_core::units::{Length, Velocity};
 use raceway_tribology::ehl::{FilmThickness, HamrockDowson};
 use raceway_tribology::line_ehl::{DowsonHigginson, LineFilmThickness};
 use raceway_tribology::traction::{Lubricant, TractionLaw};
@@ -58,6 +61,10 @@ fn default_friction_speed() -> Velocity {
 fn default_flange_film() -> Arc<dyn FilmThickness> {
     Arc::new(HamrockDowson::default())
 }
+fn default_film_floor() -> Length {
+    // the ball pockets' composite roughness: √2 × 0.1 µm rms
+    Length::si(0.1414e-6)
+}
 fn default_oil_fraction() -> f64 {
     0.03
 }
@@ -65,10 +72,28 @@ fn default_drag_coefficient() -> f64 {
     1.0
 }
 
+/// The film of the roller–pocket walls.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RollerPocketFilm {
+    /// The isoviscous-rigid film of a cylinder on a plane, F = 4.9 η0 ũ R l / h (Martin; default).
+    #[default]
+    Martin,
+    /// No film: contact only.
+    None,
+}
+
 /// Roller–pocket contact (`dynamics.pocket`).
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RollerPocketSpec {
+    /// Pocket-wall film (default `martin`; `none` for contact only).
+    #[serde(default)]
+    pub film: RollerPocketFilm,
+    /// Thinnest film the film law is evaluated at (default 0.1414 µm, the ball pockets'
+    /// composite roughness); the contact takes over where the wall is reached.
+    #[serde(default = "default_film_floor")]
+    pub film_floor: Length,
     /// Boundary friction coefficient (default 0.08).
     #[serde(default = "default_friction")]
     pub friction: f64,
@@ -83,6 +108,8 @@ pub struct RollerPocketSpec {
 impl Default for RollerPocketSpec {
     fn default() -> Self {
         RollerPocketSpec {
+            film: RollerPocketFilm::Martin,
+            film_floor: default_film_floor(),
             friction: default_friction(),
             damping_ratio: default_damping_ratio(),
             friction_regularisation: default_friction_speed(),
@@ -141,6 +168,10 @@ pub struct RollerDynamicsSpec {
     /// Roller–pocket contact.
     #[serde(default)]
     pub pocket: RollerPocketSpec,
+    /// Cage–land contact of a land-riding cage (the ball bearing's `dynamics.land` table; its
+    /// `guide`, if given, must name the ring of `cage.guidance`).
+    #[serde(default)]
+    pub land: LandSpec,
     /// Roller drag.
     #[serde(default)]
     pub drag: RollerDragSpec,

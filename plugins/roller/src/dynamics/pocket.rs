@@ -1,20 +1,29 @@
 //! Roller–pocket contact, one element per bearing: roller j sits in pocket j of the cage, whose
 //! walls are planes normal to the cage's circumferential direction t_j at azimuth 2πj/Z, the
 //! pocket `cage.pocket_clearance` wider than the roller. Both ends of the roller's effective
-//! length (x = ±l/2 on its axis) are checked: where a point's offset u along t_j exceeds half the
-//! clearance, the roller touches the wall with a line contact of length l/2 (the scaled Palmgren
-//! law K = 0.3543 E′ (l/2)^(8/9) of roller on cage material), δ = |u| − C_p/2, force
-//! K δ^(10/9) with damping 2ζ√(k m_eff) along −sign(u) t_j through the axis point (the gradient
-//! of K (9/19) δ^(19/9)), and friction μ·F_n against the sliding of the roller surface on the
-//! wall, on the roller and reversed on the cage. Checking two points also resists the roller's
-//! skew in its pocket. No pocket film (a roller on a flat wall is not the ball bearing's
-//! ball-in-cylinder Brewe–Hamrock law): contact only, written in docs/roller.md.
+//! length (x = ±l/2 on its axis) are checked, each standing for half the length. At a point's
+//! offset u along t_j:
+//!
+//! - film (`dynamics.pocket.film = "martin"`, default): the isoviscous-rigid film of a cylinder
+//!   (R = D/2) on a plane over l/2, F = 4.9 η0 ũ R (l/2)/h (Martin;
+//!   `raceway_tribology::hydro::rigid_cylinder_wedge_force`), on the near wall
+//!   (h = C_p/2 − |u|) less the far one (h = C_p/2 + |u|), as the ball pockets do: the net film
+//!   vanishes smoothly at the pocket centre; h is floored at `film_floor` (0.1414 µm), ũ is half
+//!   the roller surface's sliding speed on the wall (the wall does not move in its own frame);
+//! - contact where the wall is reached (δ = |u| − C_p/2 > 0): a line contact of length l/2 (the
+//!   scaled Palmgren law K = 0.3543 E′ (l/2)^(8/9) of roller on cage material), force K δ^(10/9)
+//!   with damping 2ζ√(k m_eff), the gradient of K (9/19) δ^(19/9), and friction μ·F_n against
+//!   the sliding of the roller surface on the wall.
+//!
+//! The forces act along −sign(u) t_j through the axis point, on the roller and reversed on the
+//! cage. Checking two points also resists the roller's skew in its pocket.
 //!
 //! Signals per roller j (`NAME.pockets.roller<j>.…`): `pocket_force` (N, the normal force of
-//! both ends), `orbital_speed` (rad/s, about the cage axis), `azimuth` (rad, from +y towards +z
+//! both ends, film and contact), `orbital_speed` (rad/s, about the cage axis), `azimuth` (rad, from +y towards +z
 //! about the cage centre); then the rollers' force and torque on the cage (`cage_force.x|y|z`,
 //! `cage_torque`) and `cage_speed` (rad/s, the cage's angular velocity about its axis).
 
+use super::RollerPocketFilm;
 use super::{PreparedRollerDynamics, RollerBodies};
 use raceway_bearing::dynamics::pocket::pocket_frames;
 use raceway_bearing::dynamics::regularised;
@@ -22,6 +31,7 @@ use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
 use raceway_core::model::{BodyRef, BuildError, Context, Loads};
 use raceway_tribology::hertz::line_contact_stiffness;
+use raceway_tribology::hydro::rigid_cylinder_wedge_force;
 use std::sync::Arc;
 
 /// The roller–pocket element (scene tag `roller_pocket_contact`).
@@ -39,6 +49,7 @@ pub struct RollerPocketContact {
     half_l: f64,
     stiffness: f64,
     effective_mass: f64,
+    viscosity: f64,
     normal: Vec<f64>,
     orbital: Vec<f64>,
     azimuth: Vec<f64>,
@@ -67,6 +78,10 @@ impl RollerPocketContact {
                 return Err(BuildError::at(&format!("dynamics.pocket.{key}"), "must not be negative"));
             }
         }
+        let floor = ps.film_floor.value();
+        if !(floor > 0.0 && floor.is_finite()) {
+            return Err(BuildError::at("dynamics.pocket.film_floor", "must be positive"));
+        }
         let Some(cp) = g.cage.pocket_clearance else {
             return Err(BuildError::at(
                 "cage.pocket_clearance",
@@ -86,6 +101,7 @@ impl RollerPocketContact {
             half_l: 0.5 * g.roller_length,
             stiffness: line_contact_stiffness(cage_modulus, 0.5 * g.roller_length),
             effective_mass: m * mc / (m + mc),
+            viscosity: g.lubricant.viscosity.value(),
             normal: vec![0.0; z],
             orbital: vec![0.0; z],
             azimuth: vec![0.0; z],
@@ -139,23 +155,40 @@ impl ForceElement for RollerPocketContact {
             self.normal[j] = 0.0;
             for x in [-self.half_l, self.half_l] {
                 let (delta, m, p) = self.wall(j, &roller, &cage, x);
-                if delta <= 0.0 {
-                    continue;
-                }
-                let d19 = delta.powf(1.0 / 9.0);
-                let k_lin = 10.0 / 9.0 * self.stiffness * d19;
-                let rate = (roller.point_velocity(&p) - cage.point_velocity(&p)).dot(&m);
-                let damping = 2.0 * ps.damping_ratio * (k_lin * self.effective_mass).sqrt();
-                let fn_ = (self.stiffness * delta * d19 + damping * rate).max(0.0);
-                if fn_ <= 0.0 {
-                    continue;
-                }
                 let point = p + m * self.half_d;
                 let slide = roller.point_velocity(&point) - cage.point_velocity(&point);
                 let slide_t = slide - m * slide.dot(&m);
-                let normal = -m * fn_;
+                let film = match ps.film {
+                    RollerPocketFilm::None => 0.0,
+                    RollerPocketFilm::Martin => {
+                        let u = 0.5 * slide_t.norm();
+                        let floor = ps.film_floor.value();
+                        let f = |h: f64| {
+                            rigid_cylinder_wedge_force(
+                                self.half_d,
+                                self.half_l,
+                                self.viscosity,
+                                u,
+                                h.max(floor),
+                            )
+                        };
+                        f(-delta) - f(2.0 * self.half_clearance + delta)
+                    }
+                };
+                let mut fn_ = 0.0;
+                if delta > 0.0 {
+                    let d19 = delta.powf(1.0 / 9.0);
+                    let k_lin = 10.0 / 9.0 * self.stiffness * d19;
+                    let rate = (roller.point_velocity(&p) - cage.point_velocity(&p)).dot(&m);
+                    let damping = 2.0 * ps.damping_ratio * (k_lin * self.effective_mass).sqrt();
+                    fn_ = (self.stiffness * delta * d19 + damping * rate).max(0.0);
+                }
+                if fn_ <= 0.0 && film == 0.0 {
+                    continue;
+                }
+                let normal = -m * (fn_ + film);
                 let friction = -regularised(&slide_t, v_reg) * (ps.friction * fn_);
-                self.normal[j] += fn_;
+                self.normal[j] += fn_ + film;
                 let c = roller.position;
                 loads.add(
                     BodyRef::Rigid(ri),
