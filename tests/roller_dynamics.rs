@@ -187,3 +187,19 @@ fn spindle_runs_with_the_dynamic_rear_bearing() {
     assert!((wc / kinematic - 1.0).abs() < 0.01, "cage {wc}");
     assert!((fy + 7.479).abs() < 0.01, "F_y {fy}");
 }
+
+/// A land-riding cage needs its guide surface, and `dynamics.land.guide` may only name the ring
+/// of `cage.guidance`: scene errors naming the key.
+#[test]
+fn land_riding_cage_errors_name_their_keys() {
+    let err = |sets: &[&str]| format!("{}", scene(sets).build().err().expect("an error"));
+    let e = err(&["crb.cage={guidance=\"outer_land\", pocket_clearance=\"0.3 mm\"}"]);
+    assert!(e.contains("cage.land_diameter"), "{e}");
+    let e = err(&[roller_skid::OUTER_LAND, "crb.dynamics.land={guide=\"inner\"}"]);
+    assert!(e.contains("dynamics.land.guide"), "{e}");
+    let e = err(&["crb.dynamics.land={guide=\"outer\"}"]);
+    assert!(e.contains("dynamics.land.guide") && e.contains("roller-guided"), "{e}");
+    // the land-riding cage builds, with its land element
+    let model = scene(&[roller_skid::OUTER_LAND]).build().unwrap();
+    channel(&model, "crb.land.torque");
+}

@@ -440,10 +440,12 @@ mod tests {
     /// 4.896 (Hamrock), so the tolerance is 0.2 %.
     #[test]
     fn rigid_cylinder_film_matches_a_reynolds_integration() {
-        let dx = 1e-4;
+        let dx: f64 = 1e-4;
         let pressure_end = |xc: f64| {
-            // ∫ from −50 of (s² − X_c²)/(1 + s²)³ ds up to X_c, and its integral: (P(X_c), ∫P)
-            let (mut x, mut p, mut w) = (-50.0, 0.0, 0.0);
+            // ∫ of (s² − X_c²)/(1 + s²)³ ds up to X_c, and its integral: (P(X_c), ∫P)
+            // upstream of −50 the integrand is s⁻⁴: P(−50) = 1/(3·50³), ∫P = 1/(6·50²)
+            let (mut x, mut p, mut w) =
+                (-50.0f64, 1.0 / (3.0 * 50.0f64.powi(3)), 1.0 / (6.0 * 50.0f64.powi(2)));
             while x < xc {
                 let h = dx.min(xc - x);
                 let m = x + 0.5 * h;
@@ -464,6 +466,7 @@ mod tests {
         let (r, l, eta, u, h0) = (5.5e-3, 2.0e-3, 0.02, 7.0, 3.0e-6);
         let reynolds = 24.0 * eta * u * r / h0 * w * l;
         let martin = rigid_cylinder_wedge_force(r, l, eta, u, h0);
+        eprintln!("measured: Reynolds exit X_c {xc:.4}, constant {:.4} (Martin 4.9)", 24.0 * w);
         assert!((xc - 0.4751).abs() < 2e-3, "Reynolds exit {xc}");
         assert!(rel(martin, reynolds) < 2e-3, "{martin} against {reynolds} (4.9 against {})", 24.0 * w);
     }
