@@ -63,6 +63,25 @@ pub struct LandLoads {
     pub ring_torque: f64,
 }
 
+impl LandLoads {
+    /// The values of [`land_signals`], with the drive power `drive` (W).
+    pub fn signals(&self, drive: f64) -> [f64; 10] {
+        let [e1, e2] = self.axes;
+        [
+            self.force.dot(&e1),
+            self.force.dot(&e2),
+            self.contact,
+            self.eccentricity_ratio,
+            self.cage_centre[0],
+            self.cage_centre[1],
+            self.cage_speed,
+            self.axial_torque,
+            self.loss,
+            drive,
+        ]
+    }
+}
+
 impl LandGuide {
     /// The guide land: `outer` for the outer ring's land; `radius` of the cage's guide surface,
     /// its `width`, the `diametral_clearance`, `strips` axial strips, E′ of cage on ring, the
@@ -292,19 +311,7 @@ impl ForceElement for CageLandContact {
         ledger.set(Slot::LandDrive, drive);
         let driven = matches!(ring_frame.body, BodyRef::Attached(_));
         ledger.set(Slot::LandTorque, if driven { l.ring_torque } else { 0.0 });
-        let [e1, e2] = l.axes;
-        self.last = [
-            l.force.dot(&e1),
-            l.force.dot(&e2),
-            l.contact,
-            l.eccentricity_ratio,
-            l.cage_centre[0],
-            l.cage_centre[1],
-            l.cage_speed,
-            l.axial_torque,
-            l.loss,
-            drive,
-        ];
+        self.last = l.signals(drive);
     }
 
     /// Line-contact potential K·(9/19)·δ^(19/9) of the strips in contact.
@@ -323,7 +330,7 @@ impl ForceElement for CageLandContact {
     }
 }
 
-/// The signals of a land element, in the order of [`CageLandContact`]'s `last`.
+/// The signals of a land element, in the order of [`LandLoads::signals`].
 pub fn land_signals() -> Vec<SignalSpec> {
     vec![
         SignalSpec::new("force.y", "N"),

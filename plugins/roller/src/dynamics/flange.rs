@@ -20,7 +20,7 @@
 //! `skew_moment` (N m, about the radial direction through the roller centre), `slip_speed`
 //! (m/s, the largest of its contacts).
 
-use super::{PreparedRollerDynamics, RollerBodies};
+use super::{PreparedRollerDynamics, RollerBodies, surface_speeds};
 use crate::geometry::Design;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
@@ -189,9 +189,7 @@ impl ForceElement for RollerFlangeContact {
                 } else {
                     0.0
                 };
-                let v_cp = ring.velocity + (axis * orbit).cross(&(p - o));
-                let ur = (roller.point_velocity(&p) - v_cp).dot(&e1);
-                let uf = (ring.point_velocity(&p) - v_cp).dot(&e1);
+                let (ur, uf) = surface_speeds(&roller, &ring, o, axis, orbit, p, e1);
                 let entrainment = 0.5 * (ur + uf).abs();
                 let film = if use_film && entrainment > 0.0 {
                     dy.flange_film

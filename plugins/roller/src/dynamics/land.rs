@@ -82,19 +82,7 @@ impl ForceElement for RollerCageLand {
     fn apply(&mut self, ctx: &Context, loads: &mut Loads) {
         let ring = self.guide.ring(self.bodies.inner, self.bodies.outer);
         let l = self.guide.apply(&self.bearing.spec.land, ctx, self.bodies.cage, ring, loads);
-        let [e1, e2] = l.axes;
-        self.last = [
-            l.force.dot(&e1),
-            l.force.dot(&e2),
-            l.contact,
-            l.eccentricity_ratio,
-            l.cage_centre[0],
-            l.cage_centre[1],
-            l.cage_speed,
-            l.axial_torque,
-            l.loss,
-            0.0,
-        ];
+        self.last = l.signals(0.0);
     }
 
     fn potential_energy(&self, ctx: &Context) -> f64 {

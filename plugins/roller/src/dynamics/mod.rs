@@ -257,6 +257,22 @@ impl PreparedRollerDynamics {
     }
 }
 
+/// Surface speeds (u_roller, u_ring) along `e` at the contact point `p`, relative to the point
+/// itself as it orbits with the roller at `orbit` (rad/s about `axis` through the ring centre
+/// `o`): the entrainment speed is half their sum (shared by the race and flange contacts).
+pub(crate) fn surface_speeds(
+    roller: &raceway_core::model::Kinematics,
+    ring: &raceway_core::model::Kinematics,
+    o: raceway_core::math::Vec3,
+    axis: raceway_core::math::Vec3,
+    orbit: f64,
+    p: raceway_core::math::Vec3,
+    e: raceway_core::math::Vec3,
+) -> (f64, f64) {
+    let v_cp = ring.velocity + (axis * orbit).cross(&(p - o));
+    ((roller.point_velocity(&p) - v_cp).dot(&e), (ring.point_velocity(&p) - v_cp).dot(&e))
+}
+
 /// The bodies of a dynamic roller bearing as the component made them: roller j sits in pocket j
 /// at azimuth 2πj/Z of the cage.
 #[derive(Clone, Debug)]

@@ -19,7 +19,7 @@
 //! `slice<k>.load` (N) the slice load profile; then the rollers' force and moment on the ring
 //! and the friction torque.
 
-use super::{PreparedRollerDynamics, RollerBodies};
+use super::{PreparedRollerDynamics, RollerBodies, surface_speeds};
 use raceway_bearing::dynamics::race::Race;
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;
@@ -189,9 +189,7 @@ impl ForceElement for RollerRaceContact {
             st.skew = at.atan2(ax);
             let orbit = (roller.velocity - ring.velocity).dot(&et_c) / rho_c;
             let p0 = c - er_c * (side * self.half_d);
-            let v_cp = ring.velocity + (axis * orbit).cross(&(p0 - o));
-            let ur = (roller.point_velocity(&p0) - v_cp).dot(&et_c);
-            let ug = (ring.point_velocity(&p0) - v_cp).dot(&et_c);
+            let (ur, ug) = surface_speeds(&roller, &ring, o, axis, orbit, p0, et_c);
             let entrainment = 0.5 * (ur + ug).abs();
             st.entrainment = entrainment;
             let s0 = roller.point_velocity(&p0) - ring.point_velocity(&p0);
