@@ -189,7 +189,7 @@ impl ForceElement for RollerFlangeContact {
                 } else {
                     0.0
                 };
-                let (ur, uf) = surface_speeds(&roller, &ring, o, axis, orbit, p, e1);
+                let (ur, uf) = surface_speeds(&roller, ring, o, axis, orbit, p, e1);
                 let entrainment = 0.5 * (ur + uf).abs();
                 let film = if use_film && entrainment > 0.0 {
                     dy.flange_film
