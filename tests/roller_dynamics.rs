@@ -192,7 +192,10 @@ fn spindle_runs_with_the_dynamic_rear_bearing() {
 /// of `cage.guidance`: scene errors naming the key.
 #[test]
 fn land_riding_cage_errors_name_their_keys() {
-    let err = |sets: &[&str]| format!("{}", scene(sets).build().err().expect("an error"));
+    let err = |sets: &[&str]| {
+        let Err(e) = scene(sets).build() else { panic!("{sets:?} built") };
+        e.to_string()
+    };
     let e = err(&["crb.cage={guidance=\"outer_land\", pocket_clearance=\"0.3 mm\"}"]);
     assert!(e.contains("cage.land_diameter"), "{e}");
     let e = err(&[roller_skid::OUTER_LAND, "crb.dynamics.land={guide=\"inner\"}"]);
