@@ -34,7 +34,7 @@ fn main() {
     }
     std::fs::write(dir.join("skidding.csv"), csv).expect("csv");
     Chart::new(
-        "Cage slip of the dynamic NU 208-like bearing at 10000 rpm",
+        "Cage slip at 10000 rpm, mean of 2-4 ms (a transient: see skidding-history)",
         "radial load (N)",
         "cage slip (%)",
     )
