@@ -483,3 +483,127 @@ fn a_low_shoulder_truncates_the_contact_ellipse() {
         assert_eq!(hit, truncated, "{warnings:?}");
     }
 }
+
+/// The signal `signal` of element `element` at state `y`.
+fn signal(model: &mut raceway_core::model::Model, y: &[f64], element: &str, signal: &str) -> f64 {
+    let i = model
+        .element_names
+        .iter()
+        .position(|n| n == element)
+        .unwrap_or_else(|| panic!("no element {element}"));
+    let k = model.element_signals[i]
+        .iter()
+        .position(|s| s.name == signal)
+        .unwrap_or_else(|| panic!("no {signal}"));
+    signals(model, y, element)[k]
+}
+
+/// The Table-2 cage, for the spindle's (identical) bearings when they turn dynamic.
+const SPINDLE_CAGE: &str = r#"{ inner_diameter = "61 mm", outer_diameter = "72 mm", width = "17 mm", guide_clearance = "0.4 mm", pocket_clearance = "0.2 mm" }"#;
+
+/// The spindle with every bearing dynamic (each ball and cage a body), as the scene's header
+/// writes it: the sleeve's spin held by a key (`rx`), since the outer race's traction would
+/// otherwise turn the free sleeve.
+fn dynamic_spindle(duration: &str) -> raceway_core::scene::LoadedScene {
+    let cage = (format!("front.bearing.cage={SPINDLE_CAGE}"), format!("rear.cage={SPINDLE_CAGE}"));
+    common::load_with(
+        &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-sleeve.toml")).unwrap(),
+        &[
+            &format!("simulation.duration=\"{duration}\""),
+            &cage.0,
+            "front.bearing.dynamics={}",
+            &cage.1,
+            "rear.dynamics={}",
+            "sleeve_spring.stiffness.rx=\"1e4 N m/rad\"",
+        ],
+    )
+}
+
+#[test]
+fn a_dynamic_run_of_the_spindle_starts_in_equilibrium_and_the_sleeve_keeps_its_preload() {
+    let scene = dynamic_spindle("2 ms");
+    let (model, y0) = raceway_core::sim::start(&scene, scene.build().unwrap()).unwrap();
+    let mut m0 = model;
+    // the start: the static solution at 12000 rpm of the analysis build (Jones–Harris
+    // equivalents), the balls placed for each ring's displacement
+    let rear0 = signal(&mut m0, &y0, "rear.inner_race", "force.x");
+    let spring0 = signal(&mut m0, &y0, "sleeve_spring", "force.x");
+    let f1 = signal(&mut m0, &y0, "front_1.inner_race", "force.x");
+    let f2 = signal(&mut m0, &y0, "front_2.inner_race", "force.x");
+    eprintln!("start: rear {rear0:.4} N, spring {spring0:.4} N, front_1 {f1:.4}, front_2 {f2:.4} N");
+    assert!((spring0 + 300.0).abs() < 3.0, "the spring's preload at the start: {spring0}");
+    assert!(
+        (rear0 - spring0).abs() < 0.01 * 300.0,
+        "rear bearing {rear0} against its sleeve's spring {spring0}"
+    );
+    assert!((rear0 + f1 + f2).abs() < 0.5, "axial balance on the shaft at the start: {rear0} {f1} {f2}");
+    let (mut lo, mut hi, mut blo, mut bhi, mut sum, mut n) =
+        (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY, 0.0, 0.0);
+    let (_, _, stats) = common::integrate_model(&scene, m0, 5e-5, |_, y, model| {
+        let s = signal(model, y, "sleeve_spring", "force.x");
+        let b = signal(model, y, "rear.inner_race", "force.x");
+        (lo, hi, blo, bhi) = (lo.min(s), hi.max(s), blo.min(b), bhi.max(b));
+        sum += b;
+        n += 1.0;
+    });
+    let mean = sum / n;
+    eprintln!(
+        "sleeve spring over the run {lo:.4} … {hi:.4} N; rear bearing {blo:.3} … {bhi:.3} N, mean {mean:.4} N; {stats:?}"
+    );
+    // the sleeve holds its spring preload within 1 % through the run
+    for v in [lo, hi] {
+        assert!((v / spring0 - 1.0).abs() < 0.01, "sleeve spring {v} N against {spring0} N at the start");
+    }
+    // the rear bearing's own axial load swings about it (the balls start from Jones–Harris,
+    // not from the dynamic model's traction equilibrium) and its mean stays on the preload
+    assert!((mean / spring0 - 1.0).abs() < 0.01, "rear bearing's mean axial load {mean} N");
+    // regression values of this run (VALIDATION.md)
+    assert!((lo + 300.0368).abs() < 0.005 && (hi + 297.7210).abs() < 0.005, "{lo} {hi}");
+    assert!((blo + 343.484).abs() < 0.05 && (bhi + 220.881).abs() < 0.05, "{blo} {bhi}");
+    assert!((mean + 299.356).abs() < 0.01, "{mean}");
+}
+
+#[test]
+fn a_spring_preloaded_dynamic_bearing_says_what_to_write_and_that_text_runs() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/paper-table2-spring-preload.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    let err = common::load(&text).build().unwrap_err().to_string();
+    assert!(
+        err.contains("outer_ring = \"left_sleeve\"") && err.contains("Drop `preload` and `preload_kind`"),
+        "{err}"
+    );
+    // the left bearing carries −x thrust: its spring pushes the sleeve towards +x
+    assert!(err.contains("preload = { x = \"1180.000000 N\" }"), "{err}");
+    assert!(err.contains("position = [\"50.000 mm\", \"0 mm\", \"0 mm\"]"), "{err}");
+    // write what the message says
+    let block = |from: &str, to: &str| {
+        let a = err.find(from).unwrap() + from.len();
+        err[a..a + err[a..].find(to).unwrap()].to_string()
+    };
+    let sleeve = block("write before it\n\n", "\n\nand among the elements");
+    let spring = block("and among the elements\n\n", "\n\n(the sleeve");
+    let left = text.find("[[component]]\ntype = \"angular_contact_ball_bearing\"\nname = \"left\"").unwrap();
+    let mut fixed = format!("{}{sleeve}\n\n{}", &text[..left], &text[left..]);
+    fixed = fixed
+        .replace("preload = \"1180 N\"\npreload_kind = \"spring\"                               # constant force: the outer ring floats\n", "outer_ring = \"left_sleeve\"\n");
+    assert!(
+        fixed.contains("outer_ring = \"left_sleeve\""),
+        "the scene's left bearing changed: update the test"
+    );
+    fixed.push_str(&format!("\n{spring}\n"));
+    let scene = common::load(&fixed);
+    let (mut model, y0) =
+        raceway_core::sim::start(&scene, scene.build().unwrap_or_else(|e| panic!("{e}"))).unwrap();
+    let left = signal(&mut model, &y0, "left.inner_race", "force.x");
+    let outer = signal(&mut model, &y0, "left.outer_race", "force.x");
+    let spring = signal(&mut model, &y0, "left_spring", "force.x");
+    eprintln!(
+        "left bearing: inner race {left:.4} N, outer race {outer:.4} N; its sleeve's spring {spring:.4} N at the static start"
+    );
+    // the sleeve's spring holds the preload (it moved 6.7 µm: 1180 − 1e5 × 6.7e-6)
+    assert!((spring - 1180.0).abs() < 0.01 * 1180.0, "spring {spring}");
+    // the dynamic inner-race contact at the start, placed from Jones–Harris at the static
+    // solution, reads 2.7 % above the spring under the 5000 N radial load (in the gravity-only
+    // spindle the two agree to 0.02 N): a regression value, the gap not explained (VALIDATION.md)
+    assert!((left - 1211.79).abs() < 0.05, "left inner race {left}");
+}

@@ -2,17 +2,18 @@
 
 use super::load_scene;
 use crate::plot::SavePng;
-use crate::plot::results::campbell_chart;
+use crate::plot::results::{campbell_chart, mode_shape_charts};
+use crate::plot::rotor_model::{RotorModel, SIZE, mark_bearings, shaft_components};
+use crate::plot::save_grid_png;
 use anyhow::{Context as _, Result, bail};
 use raceway_core::analysis;
 use raceway_core::analysis::{CampbellResult, ModalResult, StaticResult, UnbalanceResponse};
 use raceway_core::body::FlexibleBody;
-use raceway_core::fem::{MassProperties, ShaftComponent, ShaftMassSummary};
+use raceway_core::fem::{MassProperties, ShaftMassSummary};
 use raceway_core::math::DMatrix;
 use raceway_core::model::Model;
 use raceway_core::scene::LoadedScene;
 use raceway_core::units::AngularVelocity;
-use serde::Deserialize as _;
 use std::path::{Path, PathBuf};
 
 /// Parse "5400rpm" / "5400 rpm" / "90 rev/s" into rpm.
@@ -96,7 +97,8 @@ pub fn modal(
     out: Option<&Path>,
     set: &[String],
 ) -> Result<()> {
-    let r = modal_result(&load_scene(scene, set)?, speed, lateral)?;
+    let loaded = load_scene(scene, set)?;
+    let r = modal_result(&loaded, speed, lateral)?;
     let rpm = r.speed_rpm;
     if r.rigid_body_roots > 0 {
         eprintln!(
@@ -130,8 +132,25 @@ pub fn modal(
         out_dir(dir)?;
         write(dir.join("modes.json"), &(serde_json::to_string_pretty(&r.to_json(modes))? + "\n"))?;
         write(dir.join("mode_shapes.csv"), &r.shapes_csv(modes))?;
-        r.save_png(&dir.join("mode_shapes.png"))?;
-        eprintln!("wrote modes.json, mode_shapes.csv and mode_shapes.png in {}", dir.display());
+        // the bearings marked on the shapes, and the rotor model beside them
+        match RotorModel::of(&loaded) {
+            Ok(rotor) => {
+                let charts = mark_bearings(mode_shape_charts(&r, 6), &rotor.bearings());
+                save_grid_png(&dir.join("mode_shapes.png"), &charts, 2, 640, 380)?;
+                rotor.chart().save_png(&dir.join("rotor_model.png"), SIZE.0, SIZE.1)?;
+                eprintln!(
+                    "wrote modes.json, mode_shapes.csv, mode_shapes.png and rotor_model.png in {}",
+                    dir.display()
+                );
+            }
+            Err(e) => {
+                r.save_png(&dir.join("mode_shapes.png"))?;
+                eprintln!(
+                    "wrote modes.json, mode_shapes.csv and mode_shapes.png in {} (no rotor model: {e:#})",
+                    dir.display()
+                );
+            }
+        }
     }
     Ok(())
 }
@@ -319,8 +338,14 @@ pub fn statics(scene: &Path, speed: &str, json: bool, out: Option<&Path>, set: &
 
 /// `raceway info`: bodies, nodes and their positions, mass properties (each flexible body as a
 /// rigid body, each shaft alone, its disks), elements, channels.
-pub fn info(scene: &Path, set: &[String]) -> Result<()> {
-    print!("{}", info_text(&load_scene(scene, set)?)?);
+/// With `plot`, also draws the rotor model there ([`RotorModel`]).
+pub fn info(scene: &Path, set: &[String], plot: Option<&Path>) -> Result<()> {
+    let loaded = load_scene(scene, set)?;
+    print!("{}", info_text(&loaded)?);
+    if let Some(path) = plot {
+        RotorModel::of(&loaded)?.chart().save_png(path, SIZE.0, SIZE.1)?;
+        eprintln!("wrote the rotor model to {}", path.display());
+    }
     Ok(())
 }
 
@@ -426,14 +451,7 @@ fn flex_mass_properties(f: &FlexibleBody) -> MassProperties {
 /// The mass summary of every `shaft` component of a scene table, by name.
 fn shaft_mass_summaries(table: &toml::Table) -> Result<Vec<(String, ShaftMassSummary)>> {
     let mut out = Vec::new();
-    let components = table.get("component").and_then(toml::Value::as_array).map(Vec::as_slice).unwrap_or(&[]);
-    for c in components {
-        let Some(mut t) = c.as_table().cloned() else { continue };
-        if t.remove("type").as_ref().and_then(toml::Value::as_str) != Some("shaft") {
-            continue;
-        }
-        // the scene loaded and built, so the component reads again
-        let shaft = ShaftComponent::deserialize(toml::Value::Table(t))?;
+    for shaft in shaft_components(table)? {
         let summary =
             shaft.mass_summary().map_err(|e| anyhow::anyhow!("shaft {}: {}", shaft.name, e.message))?;
         out.push((shaft.name.clone(), summary));

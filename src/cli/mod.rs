@@ -92,7 +92,8 @@ enum Command {
     /// Linearises the scene (every flexible body and force element) about its static
     /// equilibrium at the speed. With --json prints
     /// {"speed_rpm": f, "modes": [{"frequency_hz": f, "damping_ratio": f, "whirl": "forward|backward|axial|mixed"}]}.
-    /// With --out also writes modes.json, mode_shapes.csv and mode_shapes.png.
+    /// With --out also writes modes.json, mode_shapes.csv, mode_shapes.png (the bearings marked)
+    /// and rotor_model.png (the rotor to scale).
     Modal {
         /// Scene file (TOML).
         scene: PathBuf,
@@ -270,6 +271,10 @@ enum Command {
         /// Override a scene value.
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// Also draw the rotor model (shaft sections and disks to scale, bearings, housings,
+        /// sleeves and supports named) into this PNG.
+        #[arg(long)]
+        plot: Option<PathBuf>,
     },
 }
 
@@ -429,7 +434,9 @@ pub fn main() -> ExitCode {
             quasistatic::quasistatic(&scene, bearing.as_deref(), speed.as_deref(), json, traction, &set)
                 .map(|_| ExitCode::SUCCESS)
         }
-        Command::Info { scene, set } => analyses::info(&scene, &set).map(|_| ExitCode::SUCCESS),
+        Command::Info { scene, set, plot } => {
+            analyses::info(&scene, &set, plot.as_deref()).map(|_| ExitCode::SUCCESS)
+        }
         Command::Sweep(args) => sweep::sweep(&args),
         Command::Merge(args) => sweep::merge(&args),
         Command::Report(args) => report::run(args).map(|_| ExitCode::SUCCESS),

@@ -4,7 +4,7 @@
 //! A [`Chart`] is built with a builder and saved with [`Chart::save_png`] or
 //! [`Chart::save_svg`]; [`save_grid_png`] puts several charts in one image as panels.
 //! [`run_data::RunData`] reads a run directory back, and [`channels`] draws its channels as time
-//! traces and orbits (`raceway plot`).
+//! traces and orbits (`raceway plot`); [`rotor_model`] draws a scene's rotor to scale.
 //!
 //! ```no_run
 //! use raceway::plot::Chart;
@@ -29,6 +29,7 @@ pub mod channels;
 mod font;
 mod render;
 pub mod results;
+pub mod rotor_model;
 pub mod run_data;
 pub mod spectrum_chart;
 

@@ -7,6 +7,7 @@ use super::scene::RotorNode;
 use super::{IMAGES, MIN_SPECTRUM_SAMPLES, ORBIT, PEAKS, Report, RunUpPeak, SPECTRUM, Section, TRACE};
 use crate::plot::Chart;
 use crate::plot::channels::{display_unit, orbit_chart, time_trace_chart};
+use crate::plot::rotor_model::RotorModel;
 use crate::plot::run_data::Channel;
 use crate::plot::spectrum_chart::{SpectrumChart, spectrum_chart};
 use raceway_core::analysis::runup::{self, RunUpOptions, RunUpPoint, run_up};
@@ -33,6 +34,7 @@ impl Report<'_> {
         }
         let mut s = Section { drawn: false, ..Section::default() };
         s.blocks.push(Block::Text(Style::Plain, format!("{}: `{}`.", capitalise(&node.what), node.node)));
+        self.rotor_model_figure(&mut s);
         s.blocks.push(stats_table(&ch.iter().flatten().collect::<Vec<_>>()));
         if let (Some(y), Some(z)) = (&ch[0], &ch[1]) {
             let title = format!("orbit of {}, t = {}", node.node, span(&self.time));
@@ -54,6 +56,29 @@ impl Report<'_> {
         s.drawn |= ok;
         s.blocks.push(h);
         s
+    }
+
+    /// The rotor model to scale ([`RotorModel`]: shaft sections, disks, bearings, housings,
+    /// supports) at the head of the rotor section; a note where it cannot be drawn.
+    fn rotor_model_figure(&mut self, s: &mut Section) {
+        let model = match self.info.loaded.as_ref().map(RotorModel::of) {
+            Some(Ok(m)) => m,
+            Some(Err(e)) => {
+                s.blocks.push(Block::Text(Style::Absent, format!("No rotor model: {e:#}")));
+                return;
+            }
+            None => return,
+        };
+        let (ok, h) = self.figure(
+            "rotor_model",
+            &[model.chart()],
+            1,
+            crate::plot::rotor_model::SIZE,
+            "The rotor model to scale: shaft sections (bore dashed) and disks; bearings, housings and sleeves, \
+             springs to ground and supports marked with their names (symbols schematic).",
+        );
+        s.drawn |= ok;
+        s.blocks.push(h);
     }
 
     /// Amplitude of the rotor node against the instantaneous speed, when the speed is a ramp

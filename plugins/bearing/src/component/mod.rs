@@ -340,12 +340,8 @@ impl Component for BallBearingComponent {
             b.add_element(Box::new(e));
             return Ok(());
         }
-        if mounting.float_target.is_some() {
-            return Err(BuildError::at(
-                "preload_kind",
-                "a dynamic bearing's outer ring cannot float massless: model the spring preload as a sleeve \
-                 (a rigid body named by `outer_ring`, on a `spring_damper` with a `preload`)",
-            ));
+        if let Some(target) = mounting.float_target {
+            return Err(BuildError::at("preload_kind", self.sleeve_instead(b, node, target)));
         }
         b.declare(d);
         self.build_dynamic(b, node, prepared)
@@ -369,6 +365,41 @@ impl Component for BallBearingComponent {
 }
 
 impl BallBearingComponent {
+    /// Why a dynamic bearing refuses a spring preload in a run, and the scene text that models
+    /// it instead: a sleeve (a rigid body at the bearing's centre carrying the outer ring) on a
+    /// `spring_damper` to ground, soft axially and preloaded with the bearing's preload in the
+    /// sense that loads it (`target`: the axial force the float holds on the inner ring), stiff
+    /// radially and in tilt (the housing bore). The mass and stiffnesses offered are a
+    /// spindle sleeve's (scenes/spindle-sleeve.toml); the user replaces them with the machine's.
+    fn sleeve_instead(&self, b: &ModelBuilder, node: &str, target: f64) -> String {
+        let x = match b.structure().find(node) {
+            Some(raceway_core::model::BodyRef::Node { flex, node }) => {
+                b.structure().flex[flex].nodes[node].position.x
+            }
+            _ => 0.0,
+        };
+        // the spring pushes the outer ring (so the balls push the inner ring) with the force
+        // the float holds on the inner ring: `target` along x
+        let n = &self.name;
+        format!(
+            "a dynamic bearing's outer ring cannot float massless (its balls would push it away): model the \
+             spring preload as a sleeve. Drop `preload` and `preload_kind` from `{n}`, give it \
+             `outer_ring = \"{n}_sleeve\"`, and write before it\n\n\
+             [[component]]\ntype = \"rigid_body\"\nname = \"{n}_sleeve\"\nmass = \"1.5 kg\"\n\
+             inertia = [\"1.5e-3 kg m^2\", \"1e-3 kg m^2\", \"1e-3 kg m^2\"]\n\
+             position = [\"{:.3} mm\", \"0 mm\", \"0 mm\"]\n\n\
+             and among the elements\n\n\
+             [[element]]\ntype = \"spring_damper\"\nname = \"{n}_spring\"\na = \"ground\"\nb = \"{n}_sleeve\"\n\
+             stiffness = {{ x = \"1e5 N/m\", y = \"1e9 N/m\", z = \"1e9 N/m\", ry = \"1e6 N m/rad\", rz = \"1e6 N m/rad\" }}\n\
+             damping = {{ x = \"200 N s/m\", y = \"2000 N s/m\", z = \"2000 N s/m\" }}\n\
+             preload = {{ x = \"{target:.6} N\" }}\n\n\
+             (the sleeve's mass and the spring's stiffnesses are a spindle's, scenes/spindle-sleeve.toml: \
+             put your machine's; an axial spring much softer than the bearing keeps the preload nearly \
+             constant, as the massless float does)",
+            x * 1e3
+        )
+    }
+
     /// An empty declaration of this bearing on `node`.
     fn declarations(&self, node: &str) -> Declarations {
         let mut d = Declarations::new(self.name.clone(), "angular_contact_ball_bearing");

@@ -225,11 +225,45 @@ impl Component for RollerBearingComponent {
     }
 
     fn operating_point(&self, request: &OperatingRequest<'_>) -> Option<Result<OperatingReport, BuildError>> {
+        if let Some(solution) = request.solution {
+            let node = self.node.as_deref()?;
+            return Some(self.report_at_solution(request, solution, node));
+        }
         Some(self.operating_report(request))
     }
 }
 
 impl RollerBearingComponent {
+    /// The state at a system solution (`raceway static`): the quasi-static solution at the
+    /// node's displacement the system's static solve found (the outer ring on ground), at the
+    /// system's speed, with the keys of the `quasistatic` JSON plus `"at_system_solution": true`
+    /// and `"warnings"` (none are checked for rollers yet: an empty list).
+    fn report_at_solution(
+        &self,
+        request: &OperatingRequest<'_>,
+        solution: &dyn Fn(&str) -> Option<[f64; 5]>,
+        node: &str,
+    ) -> Result<OperatingReport, BuildError> {
+        let q = solution(node).ok_or_else(|| {
+            BuildError::at("node", format!("bearing `{}`: `{node}` is not in the system solution", self.name))
+        })?;
+        let speed = request.speed_for(None, Some(node));
+        let g = self.geometry().map_err(build_error)?;
+        let op = Operating { speed, dofs: q.map(raceway_bearing::quasistatic::RingDof::Displacement) };
+        let s = self.model().map_err(build_error)?.solve(&op).map_err(|e| {
+            BuildError::at("", format!("bearing `{}` at the system solution: {e}", self.name))
+        })?;
+        let mut json = self.solution_json(&g, &s);
+        json["at_system_solution"] = serde_json::Value::Bool(true);
+        json["warnings"] = serde_json::Value::Array(Vec::new());
+        let how = format!(
+            "of the quasi-static solution at the system's static solution, {:.1} rpm",
+            speed * 30.0 / std::f64::consts::PI
+        );
+        let frequencies = pass_frequencies(s.rollers.len(), speed, s.cage_speed, "roller", &how);
+        Ok(OperatingReport { name: self.name.clone(), json, text: self.solution_table(&g, &s), frequencies })
+    }
+
     /// The quasi-static solution at the request's speed (`--speed`, else `quasistatic.speed`,
     /// else the node's speed, else 0) as JSON and table ([`crate::output`]).
     fn operating_report(&self, request: &OperatingRequest<'_>) -> Result<OperatingReport, BuildError> {
