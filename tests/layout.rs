@@ -607,3 +607,90 @@ fn a_spring_preloaded_dynamic_bearing_says_what_to_write_and_that_text_runs() {
     // spindle the two agree to 0.02 N): a regression value, the gap not explained (VALIDATION.md)
     assert!((left - 1211.79).abs() < 0.05, "left inner race {left}");
 }
+
+#[test]
+fn static_gives_the_roller_bearing_its_state_at_the_system_solution() {
+    use raceway_roller as _;
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-db-crb.toml")).unwrap();
+    let scene = common::load(&text);
+    let (r, v, _) = raceway::cli::analyses::static_of(&scene, "18000 rpm").unwrap();
+    let rear = v["bearings"].as_array().unwrap().iter().find(|b| b["name"] == "rear").expect("rear in bearings[]");
+    let q = &rear["quasistatic"];
+    assert_eq!(q["at_system_solution"], serde_json::Value::Bool(true), "{rear}");
+    assert_eq!(q["type"], "cylindrical_roller_bearing");
+    // the state is the roller model at the node's displacement of the solution …
+    let node = r.nodes.iter().position(|n| n == "spindle.n10").unwrap();
+    let d = r.displacement[node];
+    for (key, want) in [("radial_y_m", d[1]), ("radial_z_m", d[2])] {
+        let got = q["ring_displacement"][key].as_f64().unwrap();
+        assert!((got - want).abs() < 1e-15, "{key}: {got} vs {want}");
+    }
+    // … so its rollers carry the reaction the system solve found there (the same model)
+    let (mut fy, mut fz) = (0.0, 0.0);
+    for roller in q["rollers"].as_array().unwrap() {
+        let (psi, load) = (roller["azimuth_deg"].as_f64().unwrap().to_radians(), roller["load_inner_n"].as_f64().unwrap());
+        fy += load * psi.cos();
+        fz += load * psi.sin();
+    }
+    let f = &rear["force_n"];
+    let (ry, rz) = (f[1].as_f64().unwrap(), f[2].as_f64().unwrap());
+    eprintln!("rear CRB: rollers Σ Q cos ψ {fy:.4}, Σ Q sin ψ {fz:.4} N; reaction on the shaft {ry:.4}, {rz:.4} N");
+    assert!((fy.hypot(fz) - ry.hypot(rz)).abs() < 1e-6 * ry.hypot(rz), "{fy} {fz} against {ry} {rz}");
+}
+
+/// A Ø50 × 500 mm steel shaft on two deep-groove bearings (209 size, 15 µm radial clearance)
+/// at its ends, `u_x` held at n0, under gravity alone: no preload, no axial load.
+const DEEP_GROOVE_SHAFT: &str = r#"
+[simulation]
+duration = "1 ms"
+
+[[component]]
+type = "shaft"
+name = "rotor"
+material = "steel"
+speed = "0 rpm"
+segments = [{ length = "500 mm", outer_diameter = "50 mm", elements = 10 }]
+supports = [{ node = 0, fixed = ["u_x"] }]
+
+[[component]]
+type = "angular_contact_ball_bearing"
+name = "a"
+node = "rotor.n0"
+geometry = { ball_count = 9, ball_diameter = "12.7 mm", pitch_diameter = "65 mm", radial_clearance = "15 um", inner_conformity = 0.52, outer_conformity = 0.52 }
+
+[[component]]
+type = "angular_contact_ball_bearing"
+name = "b"
+node = "rotor.n10"
+geometry = { ball_count = 9, ball_diameter = "12.7 mm", pitch_diameter = "65 mm", radial_clearance = "15 um", inner_conformity = 0.52, outer_conformity = 0.52 }
+
+[[element]]
+type = "gravity"
+"#;
+
+#[test]
+fn a_shaft_on_deep_groove_bearings_with_clearance_settles_under_gravity_alone() {
+    let scene = common::load(DEEP_GROOVE_SHAFT);
+    let mut model = scene.build_for_analysis().unwrap();
+    // Newton starts with every ball in its gap (no stiffness): the regularised start closes it
+    let r = static_deflection(&mut model, 0.0).unwrap_or_else(|e| panic!("{e}"));
+    let w = shaft_mass_500() * G;
+    for b in &r.bearings {
+        eprintln!("{}: F {:?} N", b.name, b.force_n);
+        // symmetric: each bearing carries half the weight
+        assert!((b.force_n[2] - 0.5 * w).abs() < 1e-6 * w, "{} carries {} of {w} N", b.name, b.force_n[2]);
+    }
+    let sag = r.displacement[0][2];
+    eprintln!("bearing node sag {:.4} µm (half the clearance 7.5 µm)", sag * 1e6);
+    // the ring moved through half the diametral clearance and into contact
+    assert!(sag < -7.5e-6, "sag {sag}");
+    assert!((sag * 1e6 + SAG_UM).abs() < 1e-3, "regression: sag {} µm", sag * 1e6);
+}
+
+/// Regression value of the deep-groove shaft's bearing-node sag (µm).
+const SAG_UM: f64 = 9.5304;
+
+fn shaft_mass_500() -> f64 {
+    7800.0 * std::f64::consts::PI * 0.025f64.powi(2) * 0.5
+}

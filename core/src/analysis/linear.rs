@@ -505,21 +505,44 @@ fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64
         Ok((r, 1e-10 * scale + 1e-9))
     };
     let (mut r, mut tol) = eval(model, &y, &mut f_el)?;
-    for _ in 0..60 {
+    // the contact-aware start: while the stiffness is singular along a motion the load pushes
+    // (a shaft on bearings with clearance starts with every ball in its gap), the step is the
+    // regularised (K + μ I) dq = r, which moves the free motions by r/μ towards contact; μ
+    // starts at 1e-6 of K's largest diagonal entry and halves after every full step (the
+    // motion still free; down to 1e-4 of its start), so a gap closes in a few tens of steps. A motion that
+    // never meets a stiffness (no support at all) ends as the singular error it was.
+    let (mut mu, mut mu_min) = (0.0, 0.0);
+    let mut singular: Option<String> = None;
+    for _ in 0..100 {
         if r.iter().all(|v| v.abs() <= tol) {
             return Ok(y);
         }
         let (k_el, _) = element_jacobians(model, 0.0, &y, dofs, false);
         let k = &k_int + k_el;
-        let dq = match describe_null_motion(&k, dofs, model) {
-            None => {
+        let null = describe_null_motion(&k, dofs, model);
+        let unpushed = match &null {
+            Some(_) if free_motions => step_without_free_motions(&k, &r, tol),
+            _ => None,
+        };
+        let regularised = null.is_some() && unpushed.is_none();
+        let dq = match (null, unpushed) {
+            (None, _) => {
                 k.lu().solve(&r).ok_or_else(|| AnalysisError::Singular("the stiffness is singular".into()))?
             }
-            Some(msg) if free_motions => {
-                step_without_free_motions(&k, &r, tol).ok_or(AnalysisError::Singular(msg))?
+            (Some(_), Some(dq)) => dq,
+            (Some(msg), None) => {
+                if singular.is_none() {
+                    mu = 1e-6 * k.diagonal().amax().max(f64::MIN_POSITIVE);
+                    mu_min = 1e-4 * mu;
+                }
+                singular = Some(msg);
+                let kr = &k + DMatrix::identity(n, n) * mu;
+                kr.lu().solve(&r).ok_or_else(|| AnalysisError::Singular("the stiffness is singular".into()))?
             }
-            Some(msg) => return Err(AnalysisError::Singular(msg)),
         };
+        if !regularised {
+            singular = None;
+        }
         // backtracking: accept the largest step (1, 1/2, ...) that does not increase |r|
         let r0 = r.norm();
         let mut step = 1.0;
@@ -529,19 +552,30 @@ fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64
                 d.write(&mut y, d.read(&y_old) + step * dq[k]);
             }
             let (r_new, tol_new) = eval(model, &y, &mut f_el)?;
-            if r_new.norm() <= r0 || step < 1e-3 {
+            // a regularised step through a gap leaves |r| as it was (to rounding)
+            let slack = if regularised { 1e-9 * r0 } else { 0.0 };
+            if r_new.norm() <= r0 + slack || step < 1e-3 {
                 r = r_new;
                 tol = tol_new;
                 break;
             }
             step *= 0.5;
         }
+        if regularised {
+            if step == 1.0 {
+                mu = (0.5 * mu).max(mu_min);
+            }
+            continue;
+        }
         if step * dq.amax() <= 1e-13 {
             return Ok(y);
         }
     }
+    if let Some(msg) = singular {
+        return Err(AnalysisError::Singular(msg));
+    }
     Err(AnalysisError::NoEquilibrium(format!(
-        "Newton did not converge in 60 iterations (largest residual force {:.3e} N or N m)",
+        "Newton did not converge in 100 iterations (largest residual force {:.3e} N or N m)",
         r.amax()
     )))
 }
