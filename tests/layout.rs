@@ -615,7 +615,8 @@ fn static_gives_the_roller_bearing_its_state_at_the_system_solution() {
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/spindle-db-crb.toml")).unwrap();
     let scene = common::load(&text);
     let (r, v, _) = raceway::cli::analyses::static_of(&scene, "18000 rpm").unwrap();
-    let rear = v["bearings"].as_array().unwrap().iter().find(|b| b["name"] == "rear").expect("rear in bearings[]");
+    let rear =
+        v["bearings"].as_array().unwrap().iter().find(|b| b["name"] == "rear").expect("rear in bearings[]");
     let q = &rear["quasistatic"];
     assert_eq!(q["at_system_solution"], serde_json::Value::Bool(true), "{rear}");
     assert_eq!(q["type"], "cylindrical_roller_bearing");
@@ -629,13 +630,16 @@ fn static_gives_the_roller_bearing_its_state_at_the_system_solution() {
     // … so its rollers carry the reaction the system solve found there (the same model)
     let (mut fy, mut fz) = (0.0, 0.0);
     for roller in q["rollers"].as_array().unwrap() {
-        let (psi, load) = (roller["azimuth_deg"].as_f64().unwrap().to_radians(), roller["load_inner_n"].as_f64().unwrap());
+        let (psi, load) =
+            (roller["azimuth_deg"].as_f64().unwrap().to_radians(), roller["load_inner_n"].as_f64().unwrap());
         fy += load * psi.cos();
         fz += load * psi.sin();
     }
     let f = &rear["force_n"];
     let (ry, rz) = (f[1].as_f64().unwrap(), f[2].as_f64().unwrap());
-    eprintln!("rear CRB: rollers Σ Q cos ψ {fy:.4}, Σ Q sin ψ {fz:.4} N; reaction on the shaft {ry:.4}, {rz:.4} N");
+    eprintln!(
+        "rear CRB: rollers Σ Q cos ψ {fy:.4}, Σ Q sin ψ {fz:.4} N; reaction on the shaft {ry:.4}, {rz:.4} N"
+    );
     assert!((fy.hypot(fz) - ry.hypot(rz)).abs() < 1e-6 * ry.hypot(rz), "{fy} {fz} against {ry} {rz}");
 }
 

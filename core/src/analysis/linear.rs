@@ -537,7 +537,9 @@ fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64
                 }
                 singular = Some(msg);
                 let kr = &k + DMatrix::identity(n, n) * mu;
-                kr.lu().solve(&r).ok_or_else(|| AnalysisError::Singular("the stiffness is singular".into()))?
+                kr.lu()
+                    .solve(&r)
+                    .ok_or_else(|| AnalysisError::Singular("the stiffness is singular".into()))?
             }
         };
         if !regularised {
