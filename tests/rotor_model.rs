@@ -112,7 +112,7 @@ fn modal_out_marks_the_bearings_on_the_mode_shapes_and_writes_the_rotor_model() 
 }
 
 #[test]
-fn the_run_report_draws_the_rotor_model_in_its_rotor_section() {
+fn the_run_report_draws_the_rotor_model_and_the_marked_mode_shapes_in_its_rotor_section() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
     let out = Command::new(env!("CARGO_BIN_EXE_raceway"))
@@ -122,8 +122,11 @@ fn the_run_report_draws_the_rotor_model_in_its_rotor_section() {
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let png = run.join("report").join("rotor_model.png");
-    assert!(std::fs::metadata(&png).map(|m| m.len() > 10_000).unwrap_or(false), "no {}", png.display());
+    for f in ["rotor_model.png", "mode_shapes.png"] {
+        let png = run.join("report").join(f);
+        assert!(std::fs::metadata(&png).map(|m| m.len() > 10_000).unwrap_or(false), "no {}", png.display());
+    }
     let html = std::fs::read_to_string(run.join("report.html")).unwrap();
     assert!(html.contains("rotor_model.png") && html.contains("The rotor model to scale"), "not in the page");
+    assert!(html.contains("axial positions marked"), "no mode shapes in the page");
 }

@@ -7,7 +7,8 @@ use super::scene::RotorNode;
 use super::{IMAGES, MIN_SPECTRUM_SAMPLES, ORBIT, PEAKS, Report, RunUpPeak, SPECTRUM, Section, TRACE};
 use crate::plot::Chart;
 use crate::plot::channels::{display_unit, orbit_chart, time_trace_chart};
-use crate::plot::rotor_model::RotorModel;
+use crate::plot::results::mode_shape_charts;
+use crate::plot::rotor_model::{RotorModel, mark_bearings};
 use crate::plot::run_data::Channel;
 use crate::plot::spectrum_chart::{SpectrumChart, spectrum_chart};
 use raceway_core::analysis::runup::{self, RunUpOptions, RunUpPoint, run_up};
@@ -15,6 +16,9 @@ use raceway_core::analysis::spectrum::peaks;
 use raceway_core::joint::SpeedProfile;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
+
+/// A mode-shape panel's size (pixels), as `raceway modal --out` draws them.
+const MODE_SHAPE: (u32, u32) = (640, 380);
 
 impl Report<'_> {
     pub(super) fn rotor_section(&mut self, rotor: Option<&RotorNode>) -> Section {
@@ -34,7 +38,7 @@ impl Report<'_> {
         }
         let mut s = Section { drawn: false, ..Section::default() };
         s.blocks.push(Block::Text(Style::Plain, format!("{}: `{}`.", capitalise(&node.what), node.node)));
-        self.rotor_model_figure(&mut s);
+        self.rotor_model_figures(&mut s, node);
         s.blocks.push(stats_table(&ch.iter().flatten().collect::<Vec<_>>()));
         if let (Some(y), Some(z)) = (&ch[0], &ch[1]) {
             let title = format!("orbit of {}, t = {}", node.node, span(&self.time));
@@ -60,15 +64,21 @@ impl Report<'_> {
 
     /// The rotor model to scale ([`RotorModel`]: shaft sections, disks, bearings, housings,
     /// supports) at the head of the rotor section; a note where it cannot be drawn.
-    fn rotor_model_figure(&mut self, s: &mut Section) {
-        let model = match self.info.loaded.as_ref().map(RotorModel::of) {
-            Some(Ok(m)) => m,
-            Some(Err(e)) => {
+    /// Then the first six mode shapes at the run's start speed with the bearings marked.
+    fn rotor_model_figures(&mut self, s: &mut Section, node: &RotorNode) {
+        let Some(loaded) = self.info.loaded.as_ref() else { return };
+        let model = match RotorModel::of(loaded) {
+            Ok(m) => m,
+            Err(e) => {
                 s.blocks.push(Block::Text(Style::Absent, format!("No rotor model: {e:#}")));
                 return;
             }
-            None => return,
         };
+        let omega = self.info.speed_of(&node.body).map_or(0.0, |p| p.at(0.0).speed);
+        let shapes = loaded
+            .build_for_analysis()
+            .map_err(|e| e.to_string())
+            .and_then(|mut m| raceway_core::analysis::modal(&mut m, omega).map_err(|e| e.to_string()));
         let (ok, h) = self.figure(
             "rotor_model",
             &[model.chart()],
@@ -79,6 +89,20 @@ impl Report<'_> {
         );
         s.drawn |= ok;
         s.blocks.push(h);
+        match shapes {
+            Ok(r) => {
+                let charts = mark_bearings(mode_shape_charts(&r, 6), &model.bearings());
+                let caption = format!(
+                    "Mode shapes of the modal analysis of the scene at {:.1} rpm (the run's start speed; dynamic \
+                     bearings as their Jones–Harris equivalents), the bearings' axial positions marked.",
+                    omega * 30.0 / PI
+                );
+                let (ok, h) = self.figure("mode_shapes", &charts, 2, MODE_SHAPE, &caption);
+                s.drawn |= ok;
+                s.blocks.push(h);
+            }
+            Err(e) => s.blocks.push(Block::Text(Style::Absent, format!("No mode shapes: {e}"))),
+        }
     }
 
     /// Amplitude of the rotor node against the instantaneous speed, when the speed is a ramp
