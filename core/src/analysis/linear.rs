@@ -427,7 +427,8 @@ fn describe_null_motion(k: &DMatrix<f64>, dofs: &[Dof], model: &Model) -> Option
 }
 
 /// Static equilibrium at constant speed `omega` (excitations left out), by Newton with
-/// backtracking. Converged when every residual force is below 1e-10 of the largest force in
+/// backtracking, started by regularised steps while a loaded motion has no stiffness (bearings
+/// with clearance). Converged when every residual force is below 1e-10 of the largest force in
 /// play (element loads, K q) plus 1e-9 N, or the Newton step is below 1e-13 m (rad).
 ///
 /// With `determined`, a singular stiffness is an error even when the unloaded state already is
@@ -509,8 +510,8 @@ fn newton(model: &mut Model, dofs: &[Dof], free_motions: bool) -> Result<Vec<f64
     // (a shaft on bearings with clearance starts with every ball in its gap), the step is the
     // regularised (K + μ I) dq = r, which moves the free motions by r/μ towards contact; μ
     // starts at 1e-6 of K's largest diagonal entry and halves after every full step (the
-    // motion still free; down to 1e-4 of its start), so a gap closes in a few tens of steps. A motion that
-    // never meets a stiffness (no support at all) ends as the singular error it was.
+    // motion still free; down to 1e-4 of its start), so a gap closes in a few tens of steps.
+    // A motion that never meets a stiffness (no support at all) ends as the singular error.
     let (mut mu, mut mu_min) = (0.0, 0.0);
     let mut singular: Option<String> = None;
     for _ in 0..100 {
