@@ -251,6 +251,10 @@ pub fn check_element_ring(noun: &str, z: usize, d: f64, dm: f64) -> Result<(f64,
     Ok((d, dm))
 }
 
+/// A route's free contact angle α0 (rad), its deep groove if it is one, and the race clearances
+/// (c_i, c_o) (m).
+type FreeAngle = (f64, Option<DeepGroove>, (f64, f64));
+
 impl BearingGeometry {
     /// Check and derive a bearing from its scene description. `cage` and `lubricant` are
     /// optional; materials default to the paper's Table-2 steel (notes §8).
@@ -369,7 +373,7 @@ impl BearingGeometry {
 
     /// An angular-contact bearing's free contact angle (given, or from the diametral clearance)
     /// and its race clearances; `a0` is the curvature-centre distance.
-    fn angular(spec: &GeometrySpec, a0: f64) -> Result<(f64, Option<DeepGroove>, (f64, f64)), GeometryError> {
+    fn angular(spec: &GeometrySpec, a0: f64) -> Result<FreeAngle, GeometryError> {
         let alpha0 = match (spec.contact_angle, spec.diametral_clearance) {
             (Some(a), None) => {
                 let a = a.value();
@@ -409,10 +413,7 @@ impl BearingGeometry {
 
     /// A deep-groove bearing ([`crate::deep_groove`]): nominal angle 0, the race clearances
     /// holding P_d/2.
-    fn deep_groove(
-        spec: &GeometrySpec,
-        a0: f64,
-    ) -> Result<(f64, Option<DeepGroove>, (f64, f64)), GeometryError> {
+    fn deep_groove(spec: &GeometrySpec, a0: f64) -> Result<FreeAngle, GeometryError> {
         let others = [
             ("geometry.contact_angle", spec.contact_angle.is_some()),
             ("geometry.diametral_clearance", spec.diametral_clearance.is_some()),

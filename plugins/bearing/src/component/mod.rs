@@ -303,13 +303,6 @@ impl Component for BallBearingComponent {
             b.declare(d);
             return Ok(());
         };
-        if geometry.deep_groove.is_some() {
-            return Err(BuildError::at(
-                "dynamics",
-                "a deep-groove bearing (`geometry.radial_clearance`) has the spring and quasi-static models only: \
-                 the dynamic ball–race contact carries thrust one way (leave out the `dynamics` table)",
-            ));
-        }
         let mut d = self.declarations(node);
         declare::dynamic(
             &mut d,

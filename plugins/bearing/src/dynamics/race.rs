@@ -121,6 +121,8 @@ struct Bound {
     table: ContactTable,
     inner: bool,
     sense: f64,
+    /// the groove is full on both sides (a deep-groove bearing): either thrust loads the ball
+    two_sided: bool,
     /// (f − ½)D
     free_distance: f64,
     /// groove-centre locus radius r_f
@@ -163,9 +165,9 @@ struct ContactLine {
 
 impl ContactLine {
     /// Overlapping, with α in (0, π/2): the contact line meets the groove, not the relieved
-    /// shoulder.
-    fn loaded(&self) -> bool {
-        self.delta > 0.0 && self.sin_a > 0.0 && self.cos_a > 0.0
+    /// shoulder. A deep groove (`two_sided`) is full on both sides: α in (−π/2, π/2).
+    fn loaded(&self, two_sided: bool) -> bool {
+        self.delta > 0.0 && (two_sided || self.sin_a > 0.0) && self.cos_a > 0.0
     }
 }
 
@@ -249,6 +251,7 @@ impl BallRaceContact {
             table,
             inner,
             sense,
+            two_sided: g.deep_groove.is_some(),
             free_distance,
             locus_radius,
             axial_offset,
@@ -326,7 +329,7 @@ impl ForceElement for BallRaceContact {
             let ContactLine { groove, d, len, delta, sin_a, cos_a, rho, cy, sz } = line;
             st.overlap = delta;
             st.sin_cos = (sin_a, cos_a);
-            if !line.loaded() {
+            if !line.loaded(b.two_sided) {
                 continue;
             }
             let n = rm * (d / len);
@@ -427,7 +430,7 @@ impl ForceElement for BallRaceContact {
         let mut e = 0.0;
         for &bi in &b.bodies.balls {
             let p = ring.orientation.inverse_transform_vector(&(ctx.rigid(bi).position - ring.position));
-            if let Some(l) = b.contact_line(&p).filter(ContactLine::loaded) {
+            if let Some(l) = b.contact_line(&p).filter(|l| l.loaded(b.two_sided)) {
                 e += 0.4 * b.table.stiffness(l.cos_a) * l.delta * l.delta * l.delta.sqrt();
             }
         }
