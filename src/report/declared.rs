@@ -28,6 +28,8 @@ struct Part {
     stats: Vec<Channel>,
     /// Groups the run recorded no member of.
     missing: Vec<String>,
+    /// Tables of the component's run results, under the figure.
+    tables: Vec<Block>,
     has_orbit: bool,
 }
 
@@ -152,6 +154,13 @@ impl Report<'_> {
                         part.stats.extend(self.members(g).into_iter().next());
                     }
                 }
+                SectionItem::Results { .. } | SectionItem::ResultCurve { .. } => {
+                    match self.result_item(d, item) {
+                        Ok(super::results::Drawn::Chart(c)) => part.charts.push(c),
+                        Ok(super::results::Drawn::Block(b)) => part.tables.push(b),
+                        Err(why) => blocks.push(Block::Text(Style::Absent, why)),
+                    }
+                }
                 SectionItem::Spectrum { group: g } => {
                     let Some(g) = group(g) else { continue };
                     let members = self.members(g);
@@ -194,6 +203,7 @@ impl Report<'_> {
         if !part.stats.is_empty() {
             blocks.push(stats_table(&part.stats.iter().collect::<Vec<_>>()));
         }
+        blocks.append(&mut part.tables);
         (drawn, blocks, part.missing)
     }
 

@@ -5,8 +5,13 @@
 //! {"samples": n, "rate_hz": f,
 //!  "channels": {"<name>": {"unit", "mean", "amplitude", "rms", "peaks": [{"frequency_hz", "amplitude"}]}},
 //!  "cages": [{"bearing", "mean_speed_rad_s", "rms_fluctuation_rad_s"}],
+//!  "components": {"<component>": {...}},
 //!  "skipped": ["<name>: why", ...]}
 //! ```
+//!
+//! `components` holds what each component derives from the run, under its own keys
+//! ([`crate::sweep::results`]; the ball bearing's `life`: the reference rating life along the
+//! run beside the quasi-static one, docs/life-friction.md); `{}` when none derives anything.
 //!
 //! Per channel the statistics a sweep measures ([`crate::sweep::metrics::analyse`]: mean, half
 //! peak-to-peak amplitude, RMS about the mean, the dominant lines of the Hann spectrum); per
@@ -81,9 +86,15 @@ pub fn run_metrics(dir: &Path) -> Result<Value> {
             );
         }
     }
-    Ok(
-        json!({"samples": run.rows(), "rate_hz": rate, "channels": channels, "cages": cages, "skipped": skipped}),
-    )
+    let components = match crate::sweep::results::run_results_in(dir) {
+        Ok(r) => crate::sweep::results::results_object(&r),
+        Err(e) => {
+            skipped.push(format!("components: {e:#}"));
+            json!({})
+        }
+    };
+    Ok(json!({"samples": run.rows(), "rate_hz": rate, "channels": channels, "cages": cages,
+              "components": components, "skipped": skipped}))
 }
 
 /// Writes [`run_metrics`] of `dir` as `dir/metrics.json`.

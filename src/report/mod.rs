@@ -41,9 +41,11 @@ mod format;
 mod html;
 mod lines;
 pub mod metrics;
+mod results;
 mod rotor;
 pub mod scene;
 pub mod sweep;
+mod sweep_results;
 
 use crate::plot::run_data::{Channel, RunData};
 use crate::plot::spectrum_chart::Marker;
@@ -294,6 +296,8 @@ pub(crate) struct Report<'a> {
     line_notes: Vec<String>,
     notes: Vec<String>,
     run_up_peak: Option<RunUpPeak>,
+    /// What the components derive from the run, computed when a section first asks.
+    results: std::cell::OnceCell<crate::sweep::results::RunResults>,
 }
 
 /// Fewest samples a spectrum is drawn from.
@@ -324,6 +328,7 @@ impl<'a> Report<'a> {
             line_notes: Vec::new(),
             notes: Vec::new(),
             run_up_peak: None,
+            results: std::cell::OnceCell::new(),
         }
     }
 

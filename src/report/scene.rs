@@ -4,7 +4,7 @@
 //! of the scene's model built again), and the rotor's lateral and bending modes from a modal
 //! analysis.
 
-use anyhow::{Context as _, Result, anyhow};
+use anyhow::Result;
 use raceway_core::analysis::{self, Whirl};
 use raceway_core::joint::SpeedProfile;
 use raceway_core::model::{Declarations, ModelDeclarations};
@@ -47,7 +47,7 @@ impl SceneInfo {
             info.problems.push("summary.json is missing or unreadable: the scene is unknown".into());
             return info;
         };
-        match load(dir, summary) {
+        match crate::sweep::results::load_run_scene(dir, summary) {
             Ok(l) => {
                 info.read(&l);
                 info.loaded = Some(l);
@@ -164,19 +164,6 @@ pub(crate) fn declared(dir: &Path) -> Option<Result<ModelDeclarations, String>> 
     Some(serde_json::from_str(&text).map_err(|e| format!("not a model declaration: {e}")))
 }
 
-/// The scene of run folder `dir` as it ran: `DIR/scene.toml`.
-fn load(dir: &Path, summary: &serde_json::Value) -> Result<LoadedScene> {
-    let path = dir.join("scene.toml");
-    let text = std::fs::read_to_string(&path).with_context(|| {
-        format!("cannot read {} (a run folder written before runs kept their scene)", path.display())
-    })?;
-    let file = summary.get("scene_file").and_then(|v| v.as_str()).unwrap_or("scene");
-    let base = Path::new(file).parent().map(Path::to_path_buf).unwrap_or_default();
-    let name = format!("{} (as run)", path.display());
-    LoadedScene::from_str(&text, &name, base, &[])
-        .map_err(|e| anyhow!("{e}"))
-        .context("the scene does not load")
-}
 
 /// A mode of the rotor marked on the spectra.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,6 +1,7 @@
 //! The report of a sweep directory (`raceway sweep`, `raceway merge`): amplitude against speed
 //! of every measured channel, one line per combination of `--vary` values, the speed of each
-//! peak, and the waterfall the sweep drew; written to `DIR/report.html` with its images in
+//! peak, what the components derive from each case (`sweep_results.rs`), and the waterfall the
+//! sweep drew; written to `DIR/report.html` with its images in
 //! `DIR/report/`.
 
 use super::html::{esc, table, text};
@@ -393,6 +394,13 @@ pub fn write_sweep_report(dir: &Path, out: Option<&Path>) -> Result<SweepReport>
             })
             .collect();
         body.push_str(&table(&["channel", "values", "peak speed (rpm)", "peak amplitude"], &rows));
+    }
+    let cells: Vec<Vec<String>> = csv.lines().skip(1).map(split_csv).collect();
+    if let Some((html, image)) =
+        super::sweep_results::derived_section(dir, &json, &header, &cells, &keys, &img_dir)
+    {
+        body.push_str(&html);
+        images.extend(image);
     }
     body.push_str("<h2 id=\"orders\">Order tracking: the expected lines against speed</h2>\n");
     match order_tracking(dir, &json, &img_dir) {

@@ -11,6 +11,9 @@ pub(super) struct Assembled {
     pub(super) message: Option<String>,
     /// the analysed record, of a completed case
     pub(super) analysis: Option<Analysis>,
+    /// the numbers the components derive from a completed case's record
+    /// ([`super::results::scalar_columns`])
+    pub(super) results: Vec<(String, f64)>,
 }
 
 /// `sweep.json`: the plan with how each case ended, and the waterfall's channel as chosen.
@@ -67,12 +70,14 @@ pub fn assemble(out: &Path, plan: &Plan) -> Result<Outcome> {
             let dir = out.join("cases").join(&case.dir);
             let (status, message) =
                 case_status(&dir).with_context(|| format!("case {} ({})", case.index, case.label))?;
-            let a = if status == "completed" {
-                Some(analyse(&dir, &names).with_context(|| format!("case {} ({})", case.index, case.label))?)
+            let context = || format!("case {} ({})", case.index, case.label);
+            let (a, results) = if status == "completed" {
+                let r = results::run_results_in(&dir).with_context(context)?;
+                (Some(analyse(&dir, &names).with_context(context)?), results::scalar_columns(&results::results_object(&r)))
             } else {
-                None
+                (None, Vec::new())
             };
-            Ok(Assembled { status, message, analysis: a })
+            Ok(Assembled { status, message, analysis: a, results })
         })
         .collect();
     let analysed: Vec<Assembled> = analysed.into_iter().collect::<Result<_>>()?;
@@ -98,9 +103,20 @@ pub fn assemble(out: &Path, plan: &Plan) -> Result<Outcome> {
             ));
         }
     }
+    // the components' numbers: every column any case has, in the order first met
+    let mut derived: Vec<&str> = Vec::new();
+    for (name, _) in analysed.iter().flat_map(|a| &a.results) {
+        if !derived.contains(&name.as_str()) {
+            derived.push(name);
+        }
+    }
+    for name in &derived {
+        csv.push(',');
+        csv.push_str(&csv_field(name));
+    }
     csv.push('\n');
     let missing = ChannelStats::missing();
-    for (case, Assembled { status, analysis: a, .. }) in plan.cases.iter().zip(&analysed) {
+    for (case, Assembled { status, analysis: a, results: r, .. }) in plan.cases.iter().zip(&analysed) {
         let _ = write!(csv, "{},{},{}", case.index, csv_field(&case.label), num(case.speed_rpm));
         for v in &case.values {
             csv.push(',');
@@ -115,6 +131,10 @@ pub fn assemble(out: &Path, plan: &Plan) -> Result<Outcome> {
                 let (f, amp) = s.peaks.get(k).map_or((f64::NAN, f64::NAN), |p| (p.frequency, p.amplitude));
                 let _ = write!(csv, ",{},{}", num(f), num(amp));
             }
+        }
+        for name in &derived {
+            let v = r.iter().find(|(n, _)| n == name).map_or(f64::NAN, |(_, v)| *v);
+            let _ = write!(csv, ",{}", num(v));
         }
         csv.push('\n');
     }

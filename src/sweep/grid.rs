@@ -131,6 +131,11 @@ pub struct Vary {
 /// Splits at commas outside brackets, braces and quotes, so a value may be a TOML array
 /// (`--vary a=[1,2],[3,4]`).
 fn split_top_level(s: &str) -> Vec<String> {
+    split_top_level_at(s, ',')
+}
+
+/// `s` split at each `sep` outside brackets, braces and quotes, the parts trimmed.
+fn split_top_level_at(s: &str, sep: char) -> Vec<String> {
     let mut out = Vec::new();
     let (mut depth, mut quote, mut cur) = (0i32, None::<char>, String::new());
     for c in s.chars() {
@@ -140,7 +145,7 @@ fn split_top_level(s: &str) -> Vec<String> {
             (None, '"' | '\'') => quote = Some(c),
             (None, '[' | '{') => depth += 1,
             (None, ']' | '}') => depth -= 1,
-            (None, ',') if depth == 0 => {
+            (None, c) if c == sep && depth == 0 => {
                 out.push(std::mem::take(&mut cur).trim().to_string());
                 continue;
             }
@@ -159,8 +164,22 @@ impl Vary {
         self.key.split('+').map(str::trim)
     }
 
+    /// The value each key takes for the typed `value`: the same for every key, or with linked
+    /// keys and a value `A|B|...` (one part per key, `|` outside brackets and quotes) each key
+    /// its own part: `preload.force+left.quasistatic.load.axial=["590 N","0 N","0 N"]|590N`.
+    pub fn values_per_key(&self, value: &str) -> Vec<(String, String)> {
+        let keys: Vec<&str> = self.keys().collect();
+        let parts = split_top_level_at(value, '|');
+        if keys.len() > 1 && parts.len() == keys.len() {
+            keys.iter().zip(parts).map(|(k, v)| (k.to_string(), v)).collect()
+        } else {
+            keys.iter().map(|k| (k.to_string(), value.to_string())).collect()
+        }
+    }
+
     /// Parses `KEY=V1,V2,...` or `KEY1+KEY2=V1,V2,...` (commas inside `[...]`, `{...}` or
-    /// quotes do not split).
+    /// quotes do not split); with linked keys a value may give each key its own part,
+    /// `A|B` ([`Self::values_per_key`]).
     ///
     /// # Errors
     /// No `=`, an empty key segment, an empty value.
@@ -176,13 +195,24 @@ impl Vary {
             if v.is_empty() {
                 bail!("`--vary {s}`: a value is empty; separate the values by single commas");
             }
+        }
+        let vary = Vary { key: key.to_string(), values };
+        for v in &vary.values {
+            let parts = split_top_level_at(v, '|');
+            let keys = vary.keys().count();
+            if parts.len() > 1 && parts.len() != keys {
+                bail!(
+                    "`--vary {s}`: the value `{v}` has {} parts separated by `|` but {keys} key(s) are linked: give one part per key",
+                    parts.len()
+                );
+            }
             // the same checks as --set, for each key set together
-            for k in key.split('+') {
-                Override::parse(&format!("{}={v}", k.trim()))
+            for (k, x) in vary.values_per_key(v) {
+                Override::parse(&format!("{k}={x}"))
                     .map_err(|e| anyhow::anyhow!("{}", e.replace("--set", "--vary")))?;
             }
         }
-        Ok(Vary { key: key.to_string(), values })
+        Ok(vary)
     }
 }
 
@@ -311,6 +341,22 @@ mod tests {
         // keys joined by `+` take the same value
         let v = Vary::parse("left.dynamics.preload+right.dynamics.preload=250N,1180N").unwrap();
         assert_eq!(v.keys().collect::<Vec<_>>(), ["left.dynamics.preload", "right.dynamics.preload"]);
+        // linked keys, each its own part
+        let v = Vary::parse(r#"p.force+left.quasistatic.load.axial=["5 N","0 N","0 N"]|5N,["7 N","0 N","0 N"]|7N"#)
+            .unwrap();
+        assert_eq!(v.values.len(), 2);
+        assert_eq!(
+            v.values_per_key(&v.values[1]),
+            [
+                ("p.force".to_string(), r#"["7 N","0 N","0 N"]"#.to_string()),
+                ("left.quasistatic.load.axial".to_string(), "7N".to_string())
+            ]
+        );
+        // one part is the same value for every key; a `|` inside quotes is not a separator
+        assert_eq!(v.values_per_key("3N")[1].1, "3N");
+        assert_eq!(v.values_per_key(r#""a|b""#)[0].1, r#""a|b""#);
+        let e = Vary::parse("a+b+c=1|2").unwrap_err().to_string();
+        assert!(e.contains("2 parts") && e.contains("3 key(s)"), "{e}");
         assert!(format!("{:#}", Vary::parse("a+=1").unwrap_err()).contains("empty"));
     }
 

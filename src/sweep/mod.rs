@@ -24,6 +24,7 @@
 pub mod files;
 pub mod grid;
 pub mod metrics;
+pub mod results;
 pub mod speeds;
 pub mod waterfall;
 

@@ -37,7 +37,7 @@ pub(super) fn case_overrides(plan: &Plan, case: &Case) -> Result<Vec<Override>> 
         o.push(Override { path: "output.start".into(), value: toml_string(t) });
     }
     for (v, value) in plan.varies.iter().zip(&case.values) {
-        o.extend(v.keys().map(|k| Override { path: k.to_string(), value: value.clone() }));
+        o.extend(v.values_per_key(value).into_iter().map(|(path, value)| Override { path, value }));
     }
     Ok(o)
 }

@@ -3,7 +3,7 @@
 //! implementing this trait with `#[typetag::serde(name = "...")]`.
 
 use super::ModelBuilder;
-use super::operating::{OperatingReport, OperatingRequest};
+use super::operating::{OperatingReport, OperatingRequest, RunRecord};
 use crate::build_error::BuildError;
 use std::fmt::Debug;
 
@@ -24,6 +24,20 @@ pub trait Component: Send + Sync + Debug {
         &self,
         _request: &OperatingRequest<'_>,
     ) -> Option<Result<OperatingReport, BuildError>> {
+        None
+    }
+
+    /// What the component derives from a completed run's record (a bearing's rating life along
+    /// the run), as a JSON object of its plugin's keys, or `None` if it derives nothing. The
+    /// `request` is as for [`Self::operating_point`] (for a comparison at the component's own
+    /// quasi-static point); the front end writes the object into the run's `metrics.json` and a
+    /// sweep's table, and declared report sections show it. An error's key is relative to the
+    /// component's table.
+    fn run_results(
+        &self,
+        _record: &RunRecord<'_>,
+        _request: &OperatingRequest<'_>,
+    ) -> Option<Result<serde_json::Value, BuildError>> {
         None
     }
 

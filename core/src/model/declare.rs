@@ -1,6 +1,7 @@
 //! What a component declares to the front end when the model is built: its signal groups
 //! (with their meaning and units), the report sections it wants (made of generic section
-//! kinds: time traces of a group, statistics, an orbit, a spectrum, a deviation from the mean)
+//! kinds: time traces of a group, statistics, an orbit, a spectrum, a deviation from the mean,
+//! a table or a curve of what the component derives from the run)
 //! and, as scene input, the keys a sweep sets to a case's speed.
 //!
 //! A component calls [`super::ModelBuilder::declare`] in its `build`; the built
@@ -141,6 +142,41 @@ pub enum SectionItem {
         /// The group.
         group: String,
     },
+    /// Numbers the component derived from the run ([`super::Component::run_results`]), as a
+    /// table: one row per value, each named by a JSON pointer into the component's run results.
+    Results {
+        /// Table title.
+        title: String,
+        /// The rows.
+        rows: Vec<ResultValue>,
+    },
+    /// A curve of two equally long arrays of the component's run results: `y` against `x`.
+    ResultCurve {
+        /// Panel title.
+        title: String,
+        /// The abscissa (an array of numbers).
+        x: ResultValue,
+        /// The ordinate (an array of numbers).
+        y: ResultValue,
+    },
+}
+
+/// A value of a component's run results ([`super::Component::run_results`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ResultValue {
+    /// JSON pointer into the component's object, `/life/reference_rating_life_mrev`.
+    pub pointer: String,
+    /// What it is, `reference rating life L10r`.
+    pub label: String,
+    /// Its unit as written (`Mrev`, `s`, `1`).
+    pub unit: String,
+}
+
+impl ResultValue {
+    /// The value at `pointer`, with its label and unit.
+    pub fn new(pointer: &str, label: &str, unit: &str) -> Self {
+        ResultValue { pointer: pointer.into(), label: label.into(), unit: unit.into() }
+    }
 }
 
 /// A clearance circle on an orbit.

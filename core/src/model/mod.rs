@@ -20,10 +20,10 @@ pub use channel::{Channel, ChannelSource};
 pub use compiled::{ElementFilter, Model};
 pub use component::Component;
 pub use declare::{
-    Declarations, Limit, ModelDeclarations, Per, Reference, SectionDecl, SectionItem, SignalGroup,
+    Declarations, Limit, ModelDeclarations, Per, Reference, ResultValue, SectionDecl, SectionItem, SignalGroup,
 };
 pub use energy::Energy;
-pub use operating::{Frequency, OperatingReport, OperatingRequest, SolutionDisplacements};
+pub use operating::{Frequency, OperatingReport, OperatingRequest, RunRecord, SolutionDisplacements};
 
 pub use crate::build_error::BuildError;
 pub use crate::element::{Context, Loads, Resolver};

@@ -1,7 +1,8 @@
 //! The quasi-static operating point a component reports to the front end (`raceway
 //! quasistatic`, the Python package): the front end asks every component through
 //! [`super::Component::operating_point`] and prints what comes back, so it names no bearing
-//! type and no result key. A plugin documents its own JSON keys.
+//! type and no result key. A plugin documents its own JSON keys. The same holds for what a
+//! component derives from a completed run ([`RunRecord`], [`super::Component::run_results`]).
 
 use serde_json::Value;
 
@@ -62,4 +63,14 @@ pub struct Frequency {
     pub what: String,
     /// Whether a spectrum marks it by default.
     pub mark: bool,
+}
+
+/// A completed run's record as the front end hands it to [`super::Component::run_results`]:
+/// the sample times and each recorded channel by its full name.
+pub struct RunRecord<'a> {
+    /// Sample times (s), equally spaced.
+    pub time: &'a [f64],
+    /// The samples of the channel of that full name (`left.inner_race.ball0.load`), `None` if it
+    /// was not recorded.
+    pub channel: &'a dyn Fn(&str) -> Option<Vec<f64>>,
 }

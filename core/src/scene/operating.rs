@@ -1,10 +1,10 @@
 //! The scene's quasi-static operating points: every component that has one
 //! ([`crate::model::Component::operating_point`]) asked in scene order, for `raceway
-//! quasistatic` and the Python package. The model is built only if a component asks for a
-//! node's speed.
+//! quasistatic` and the Python package, and what they derive from a completed run. The model is
+//! built only if a component asks for a node's speed.
 
 use super::{LoadedScene, SceneError};
-use crate::model::{Model, OperatingReport, OperatingRequest, SolutionDisplacements};
+use crate::model::{Model, OperatingReport, OperatingRequest, RunRecord, SolutionDisplacements};
 use std::cell::OnceCell;
 
 impl LoadedScene {
@@ -66,6 +66,59 @@ impl LoadedScene {
         solution: Option<SolutionDisplacements<'_>>,
         named: bool,
     ) -> Result<Vec<OperatingReport>, SceneError> {
+        self.with_request(speed, traction, solution, |request| {
+            let mut out = Vec::new();
+            for (i, c) in self.scene.components.iter().enumerate() {
+                if only.is_some() && c.name() != only {
+                    continue;
+                }
+                if let Some(r) = c.operating_point(request) {
+                    out.push(r.map_err(|e| self.build_error(e.within(&format!("component[{i}]"))))?);
+                }
+            }
+            if let (Some(n), true, true) = (only, out.is_empty(), named) {
+                // Only on this error path are the others asked, for their names.
+                let names: Vec<_> = (self.scene.components.iter())
+                    .filter(|c| c.operating_point(request).is_some())
+                    .filter_map(|c| c.name().map(|n| format!("`{n}`")))
+                    .collect();
+                return Err(self.error(
+                    "component",
+                    format!("no bearing named `{n}`: the scene's bearings are {}", names.join(", ")),
+                ));
+            }
+            Ok(out)
+        })
+    }
+
+    /// What the components derive from a completed run's `record`
+    /// ([`crate::model::Component::run_results`]), in scene order: each deriving component's
+    /// name (`component[i]` if it has none) and its object, or its error as text (a bad record
+    /// is the run's matter, not the scene's, so one component's error leaves the others).
+    pub fn run_results(&self, record: &RunRecord<'_>) -> Vec<(String, Result<serde_json::Value, String>)> {
+        let asked = self.with_request(None, false, None, |request| {
+            let mut out = Vec::new();
+            for (i, c) in self.scene.components.iter().enumerate() {
+                if let Some(r) = c.run_results(record, request) {
+                    let name = c.name().map_or_else(|| format!("component[{i}]"), str::to_string);
+                    let r = r.map_err(|e| self.build_error(e.within(&format!("component[{i}]"))).to_string());
+                    out.push((name, r));
+                }
+            }
+            Ok(out)
+        });
+        asked.unwrap_or_else(|e| vec![("scene".to_string(), Err(e.to_string()))])
+    }
+
+    /// Calls `f` with a request at `speed` whose node speeds come from the scene's model, built
+    /// only if a component asks; a failed build is the error.
+    fn with_request<R>(
+        &self,
+        speed: Option<f64>,
+        traction: bool,
+        solution: Option<SolutionDisplacements<'_>>,
+        f: impl FnOnce(&OperatingRequest<'_>) -> Result<R, SceneError>,
+    ) -> Result<R, SceneError> {
         let model: OnceCell<Result<Model, SceneError>> = OnceCell::new();
         let node_speed = |node: &str| -> Option<f64> {
             let m = model.get_or_init(|| self.build()).as_ref().ok()?;
@@ -73,28 +126,9 @@ impl LoadedScene {
             Some(m.structure.speeds[p].at(0.0).speed)
         };
         let request = OperatingRequest { speed, traction, node_speed: &node_speed, solution };
-        let mut out = Vec::new();
-        for (i, c) in self.scene.components.iter().enumerate() {
-            if only.is_some() && c.name() != only {
-                continue;
-            }
-            if let Some(r) = c.operating_point(&request) {
-                out.push(r.map_err(|e| self.build_error(e.within(&format!("component[{i}]"))))?);
-            }
-        }
+        let out = f(&request)?;
         if let Some(Err(e)) = model.get() {
             return Err(e.clone());
-        }
-        if let (Some(n), true, true) = (only, out.is_empty(), named) {
-            // Only on this error path are the others asked, for their names.
-            let names: Vec<_> = (self.scene.components.iter())
-                .filter(|c| c.operating_point(&request).is_some())
-                .filter_map(|c| c.name().map(|n| format!("`{n}`")))
-                .collect();
-            return Err(self.error(
-                "component",
-                format!("no bearing named `{n}`: the scene's bearings are {}", names.join(", ")),
-            ));
         }
         Ok(out)
     }

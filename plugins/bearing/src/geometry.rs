@@ -57,7 +57,8 @@ pub struct GeometrySpec {
     /// Diametral radial clearance P_d of a **deep-groove** bearing ([`crate::deep_groove`]):
     /// grooves full on both sides, thrust carried either way, the free contact angle
     /// cos α0 = 1 − P_d/(2A0) reached after the axial play (instead of `contact_angle` or
-    /// `diametral_clearance`, and without race clearances).
+    /// `diametral_clearance`, and without race clearances). Negative: an interference (radial
+    /// preload), every ball compressed by −P_d/2 at rest.
     #[serde(default)]
     pub radial_clearance: Option<Length>,
     /// Inner groove conformity f_i = r_i/D (> 0.5).

@@ -228,6 +228,20 @@ pub fn run_reference_life(
     outer: &[&[f64]],
     spec: &LifeSpec,
 ) -> Result<ReferenceLife, LifeError> {
+    let (c, mi, mo) = run_rating(g, inner, outer, spec)?;
+    let qi: Vec<f64> = inner.iter().map(|h| time_equivalent_load(h, mi)).collect();
+    let qo: Vec<f64> = outer.iter().map(|h| time_equivalent_load(h, mo)).collect();
+    Ok(reference_of_loads(g, c, &qi, &qo, spec))
+}
+
+/// The ISO 281 rating and the (inner, outer) time-mean exponents of a run's life, after
+/// checking one history per ball on each race.
+fn run_rating(
+    g: &BearingGeometry,
+    inner: &[&[f64]],
+    outer: &[&[f64]],
+    spec: &LifeSpec,
+) -> Result<(f64, f64, f64), LifeError> {
     if inner.len() != g.ball_count || outer.len() != g.ball_count {
         return Err(LifeError::OutOfRange(format!(
             "a run's life needs one load history per ball on each race: {} balls, {} inner and {} outer histories",
@@ -243,9 +257,48 @@ pub fn run_reference_life(
     } else {
         (kind.rotating_mean_exponent(), kind.stationary_mean_exponent())
     };
-    let qi: Vec<f64> = inner.iter().map(|h| time_equivalent_load(h, mi)).collect();
-    let qo: Vec<f64> = outer.iter().map(|h| time_equivalent_load(h, mo)).collect();
-    Ok(reference_of_loads(g, c, &qi, &qo, spec))
+    Ok((c, mi, mo))
+}
+
+/// The reference life of the run's first samples, at `points` ends spread evenly over the run
+/// (the last is the whole run, [`run_reference_life`]): (samples up to there, L10r in Mrev).
+/// How the life settles as the run goes on. Each history is cut into `points` chunks whose
+/// power sums accumulate, so this costs one pass over the samples. Errors as
+/// [`run_reference_life`]; histories of different lengths are an error too.
+pub fn run_reference_life_along(
+    g: &BearingGeometry,
+    inner: &[&[f64]],
+    outer: &[&[f64]],
+    spec: &LifeSpec,
+    points: usize,
+) -> Result<Vec<(usize, f64)>, LifeError> {
+    let (c, mi, mo) = run_rating(g, inner, outer, spec)?;
+    let n = inner.first().map_or(0, |h| h.len());
+    if inner.iter().chain(outer).any(|h| h.len() != n) {
+        return Err(LifeError::OutOfRange("a run's load histories differ in length".into()));
+    }
+    let points = points.clamp(1, n.max(1));
+    let ends: Vec<usize> = (1..=points).map(|k| k * n / points).collect();
+    // per history, the running sum of Q^m over its chunks (the chunk's power mean^m × length)
+    let mut si = vec![0.0; inner.len()];
+    let mut so = vec![0.0; outer.len()];
+    let mut out = Vec::with_capacity(points);
+    let mut from = 0;
+    for &to in &ends {
+        let add = |sums: &mut [f64], hs: &[&[f64]], m: f64| {
+            for (s, h) in sums.iter_mut().zip(hs) {
+                *s += time_equivalent_load(&h[from..to], m).powf(m) * (to - from) as f64;
+            }
+        };
+        add(&mut si, inner, mi);
+        add(&mut so, outer, mo);
+        let mean = |s: f64, m: f64| if to == 0 { 0.0 } else { (s / to as f64).powf(1.0 / m) };
+        let qi: Vec<f64> = si.iter().map(|&s| mean(s, mi)).collect();
+        let qo: Vec<f64> = so.iter().map(|&s| mean(s, mo)).collect();
+        out.push((to, reference_of_loads(g, c, &qi, &qo, spec).life_mrev));
+        from = to;
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -348,6 +401,37 @@ mod tests {
 
     fn view(h: &[Vec<f64>]) -> Vec<&[f64]> {
         h.iter().map(Vec::as_slice).collect()
+    }
+
+    #[test]
+    fn the_life_along_a_run_ends_at_the_runs_life() {
+        // ±20 % fluctuation over the second half only: the first half's life is the
+        // quasi-static one, the whole run's is the fluctuating run's, and the running life
+        // falls between them
+        let (g, s) = solve(Operating::axial(1180.0, 0.0).dofs, 5400.0);
+        let spec = LifeSpec::default();
+        let quasi = bearing_life(&g, &s, &spec).unwrap().reference.life_mrev;
+        let h = |q: f64| -> Vec<f64> {
+            (0..200)
+                .map(|k| if k < 100 { q } else { q * (1.0 + 0.2 * (0.3 * k as f64).sin()) })
+                .collect()
+        };
+        let hi: Vec<Vec<f64>> = s.balls.iter().map(|b| h(b.load_inner)).collect();
+        let ho: Vec<Vec<f64>> = s.balls.iter().map(|b| h(b.load_outer)).collect();
+        let along = run_reference_life_along(&g, &view(&hi), &view(&ho), &spec, 4).unwrap();
+        let whole = run_reference_life(&g, &view(&hi), &view(&ho), &spec).unwrap().life_mrev;
+        assert_eq!(along.iter().map(|a| a.0).collect::<Vec<_>>(), [50, 100, 150, 200]);
+        assert!(rel(along[0].1, quasi) < 1e-12 && rel(along[1].1, quasi) < 1e-12, "{along:?}");
+        assert!(rel(along[3].1, whole) < 1e-12, "{along:?} {whole}");
+        assert!(along[2].1 < quasi && along[2].1 > whole, "{along:?}");
+        // the running life of the first 150 samples is that run's own life
+        let cut = |v: &[Vec<f64>]| -> Vec<Vec<f64>> { v.iter().map(|x| x[..150].to_vec()).collect() };
+        let part = run_reference_life(&g, &view(&cut(&hi)), &view(&cut(&ho)), &spec).unwrap().life_mrev;
+        assert!(rel(along[2].1, part) < 1e-12);
+        // histories of unequal length are refused
+        let mut short = ho.clone();
+        short[0].pop();
+        assert!(run_reference_life_along(&g, &view(&hi), &view(&short), &spec, 4).is_err());
     }
 
     #[test]

@@ -191,3 +191,33 @@ fn radial_load_and_radial_stiffness() {
         }
     }
 }
+
+/// The life of a radially loaded deep-groove bearing against its radial clearance, positive
+/// (play) to negative (interference): the ISO/TS 16281 reference life from the Jones–Harris
+/// loads at rest under F_r = 4 kN. The load zone widens as the clearance closes, and an
+/// interference first spreads it further and then loads every ball more: the life is highest at
+/// a small negative clearance, as Harris (*Rolling Bearing Analysis*, ch. 7 and 11) and
+/// Oswald, Zaretsky & Poplawski (NASA TM-2012-217115) report. Regression values: VALIDATION.md.
+#[test]
+fn life_against_radial_clearance_peaks_at_a_small_interference() {
+    use raceway_bearing::rating_life::{LifeSpec, bearing_life};
+    let fr = 4000.0;
+    let life = |pd: f64| {
+        let g = bearing(pd);
+        let jh = JonesHarris::new(g.clone(), 1.0, at_rest());
+        let dofs = [RingDof::Force(0.0), RingDof::Force(0.0), RingDof::Force(-fr), RingDof::Force(0.0), RingDof::Force(0.0)];
+        let s = jh.solve(&Operating { speed: 0.0, dofs }).unwrap_or_else(|e| panic!("P_d {pd}: {e}"));
+        let loaded = s.balls.iter().filter(|b| b.load_inner > 1e-6).count();
+        (bearing_life(&g, &s, &LifeSpec::default()).unwrap().reference_rating_life_mrev, loaded)
+    };
+    let pds = [40e-6, 20e-6, 10e-6, 5e-6, 0.0, -2.5e-6, -5e-6, -7.5e-6, -10e-6, -15e-6, -20e-6, -30e-6];
+    let lives: Vec<(f64, usize)> = pds.iter().map(|&p| life(p)).collect();
+    for (p, (l, n)) in pds.iter().zip(&lives) {
+        println!("measured: P_d {:+.1} µm: L10r {l:.1} Mrev, {n} balls loaded", p * 1e6);
+    }
+    let best = (0..pds.len()).max_by(|&i, &j| lives[i].0.total_cmp(&lives[j].0)).unwrap();
+    assert!(pds[best] < 0.0 && pds[best] >= -10e-6, "optimum at {} µm", pds[best] * 1e6);
+    // play and heavy interference both lose against the optimum
+    assert!(lives[0].0 < lives[best].0 && lives[11].0 < lives[best].0);
+    assert!(lives[11].0 < lives[4].0, "heavy interference is worse than zero clearance");
+}

@@ -5,7 +5,9 @@
 //! force on the node. The roller bearing uses [`force_spectrum`], [`per_element`] and
 //! [`cage_speed`] for its own sections.
 
-use raceway_core::model::{Declarations, Limit, Per, Reference, SectionDecl, SectionItem, SignalGroup};
+use raceway_core::model::{
+    Declarations, Limit, Per, Reference, ResultValue, SectionDecl, SectionItem, SignalGroup,
+};
 
 /// The body of a node `body.node`.
 pub fn body_of(node: &str) -> Option<String> {
@@ -192,6 +194,41 @@ pub fn dynamic(d: &mut Declarations, spec: &DynamicDeclaration) {
     power(d);
 }
 
+/// The `life` section of a dynamic ball bearing: the reference rating life of the run from its
+/// recorded contact loads beside the quasi-static one, and the running life along the run (the
+/// component's run results, `component/run_life.rs`).
+pub fn run_life(d: &mut Declarations) {
+    let v = |key: &str, label: &str, unit: &str| ResultValue::new(&format!("/life/{key}"), label, unit);
+    d.sections.push(SectionDecl {
+        id: "life".into(),
+        title: "Rating life along the run".into(),
+        caption: "ISO/TS 16281 reference rating life L10r from the recorded contact load of every ball (its time-equivalent load: the cubic mean on the rotating ring, 10/3 on the stationary one), of the samples from the start of the record up to each time; the last point is the run's life (docs/life-friction.md).".into(),
+        items: vec![
+            SectionItem::ResultCurve {
+                title: "reference rating life of the record up to t".into(),
+                x: v("along_run/time_s", "time", "s"),
+                y: v("along_run/reference_rating_life_mrev", "L10r", "Mrev"),
+            },
+            SectionItem::Results {
+                title: "life".into(),
+                rows: vec![
+                    v("reference_rating_life_mrev", "reference rating life L10r of the run", "Mrev"),
+                    v("reference_rating_life_h", "the same in hours at the shaft speed", "h"),
+                    v(
+                        "quasistatic_reference_rating_life_mrev",
+                        "quasi-static L10r at the bearing's `quasistatic` operating point",
+                        "Mrev",
+                    ),
+                    v("ratio_to_quasistatic", "run / quasi-static", "1"),
+                    v("inner_equivalent_load_n", "inner-ring equivalent contact load", "N"),
+                    v("outer_equivalent_load_n", "outer-ring equivalent contact load", "N"),
+                    v("note", "how", ""),
+                ],
+            },
+        ],
+    });
+}
+
 fn capitalised(s: &str) -> String {
     let mut c = s.chars();
     c.next().map(|f| f.to_uppercase().collect::<String>() + c.as_str()).unwrap_or_default()
@@ -231,6 +268,7 @@ mod tests {
                     SectionItem::Deviation { group, .. }
                     | SectionItem::Spectrum { group }
                     | SectionItem::Largest { group } => vec![group],
+                    SectionItem::Results { .. } | SectionItem::ResultCurve { .. } => vec![],
                 };
                 for g in named {
                     assert!(d.group(g).is_some(), "{} names the unknown group {g}", s.id);

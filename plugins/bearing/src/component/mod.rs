@@ -27,6 +27,7 @@ mod operating;
 mod opposed;
 mod outputs;
 mod report;
+mod run_life;
 mod scene;
 mod set;
 mod system;
@@ -54,6 +55,7 @@ use crate::traction_equilibrium::{TractionEquilibrium, axial_traction_equilibriu
 use raceway_core::fem::material::MaterialSpec;
 use raceway_core::model::{
     BuildError, BuildPurpose, Component, Declarations, ModelBuilder, OperatingReport, OperatingRequest,
+    RunRecord,
 };
 use raceway_core::units::Force;
 use raceway_tribology::hertz::HertzMethod;
@@ -324,6 +326,7 @@ impl Component for BallBearingComponent {
                 )),
             },
         );
+        declare::run_life(&mut d);
         let bearing = self.prepare_with(geometry).map_err(build_error)?;
         let mounting = self.mounting(&bearing).map_err(build_error)?;
         let prepared = Arc::new(PreparedDynamics::new(bearing, dy));
@@ -365,6 +368,16 @@ impl Component for BallBearingComponent {
 
     fn check_scene(&self, scene: &toml::Table) -> Result<(), BuildError> {
         self.check_opposed(scene)
+    }
+
+    fn run_results(
+        &self,
+        record: &RunRecord<'_>,
+        request: &OperatingRequest<'_>,
+    ) -> Option<Result<serde_json::Value, BuildError>> {
+        self.dynamics.as_ref()?;
+        self.node.as_ref()?;
+        Some(self.run_life(record, request))
     }
 }
 
