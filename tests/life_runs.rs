@@ -23,7 +23,12 @@ fn out_dir(name: &str) -> PathBuf {
 
 fn run_ok(cmd: &mut Command) {
     let o = cmd.output().expect("raceway runs");
-    assert!(o.status.success(), "{}\n{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.status.success(),
+        "{}\n{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
 }
 
 /// `sweep.csv` as (header, rows of cells); no quoted commas in these sweeps' numeric columns.
@@ -53,7 +58,11 @@ fn rel(a: f64, b: f64) -> f64 {
 #[test]
 fn a_run_writes_its_life_and_the_report_draws_it() {
     let dir = out_dir("run");
-    run_ok(raceway().args(["run", &scene(), "--duration", "3 ms", "--set", "output.start=\"1 ms\"", "--out"]).arg(&dir));
+    run_ok(
+        raceway()
+            .args(["run", &scene(), "--duration", "3 ms", "--set", "output.start=\"1 ms\"", "--out"])
+            .arg(&dir),
+    );
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap();
     let life = &m["components"]["left"]["life"];
@@ -78,7 +87,15 @@ fn a_run_writes_its_life_and_the_report_draws_it() {
     let dir = out_dir("run-unrecorded");
     run_ok(
         raceway()
-            .args(["run", &scene(), "--duration", "1 ms", "--set", "output.channels=[\"shaft.n0.u_x\"]", "--out"])
+            .args([
+                "run",
+                &scene(),
+                "--duration",
+                "1 ms",
+                "--set",
+                "output.channels=[\"shaft.n0.u_x\"]",
+                "--out",
+            ])
             .arg(&dir),
     );
     let m: serde_json::Value =
@@ -95,7 +112,16 @@ fn sweeps_measure_life_against_speed_and_preload() {
     let dir = out_dir("speed");
     run_ok(
         raceway()
-            .args(["sweep", &scene(), "--speeds", "2000:10000:8000rpm", "--duration", "3 ms", "--settle", "1 ms"])
+            .args([
+                "sweep",
+                &scene(),
+                "--speeds",
+                "2000:10000:8000rpm",
+                "--duration",
+                "3 ms",
+                "--settle",
+                "1 ms",
+            ])
             .args(["--channels", "shaft.n0.u_x", "--out"])
             .arg(&dir),
     );
@@ -116,7 +142,18 @@ fn sweeps_measure_life_against_speed_and_preload() {
     let vary = r#"preload.force+left.quasistatic.load.axial=["590 N","0 N","0 N"]|590N,["3000 N","0 N","0 N"]|3000N"#;
     run_ok(
         raceway()
-            .args(["sweep", &scene(), "--speeds", "10000rpm", "--vary", vary, "--duration", "3 ms", "--settle", "1 ms"])
+            .args([
+                "sweep",
+                &scene(),
+                "--speeds",
+                "10000rpm",
+                "--vary",
+                vary,
+                "--duration",
+                "3 ms",
+                "--settle",
+                "1 ms",
+            ])
             .args(["--channels", "shaft.n0.u_x", "--out"])
             .arg(&dir),
     );

@@ -75,8 +75,12 @@ impl Report<'_> {
                     xs.iter_mut().for_each(|t| *t *= 1e3);
                     x_label = format!("{} (ms)", x.label);
                 }
-                let chart = Chart::new(&format!("{}: {title}", d.name), &x_label, &format!("{} ({})", y.label, y.unit))
-                    .series(Series::line("", xs, ys));
+                let chart = Chart::new(
+                    &format!("{}: {title}", d.name),
+                    &x_label,
+                    &format!("{} ({})", y.label, y.unit),
+                )
+                .series(Series::line("", xs, ys));
                 Ok(Drawn::Chart(chart))
             }
             _ => Err("not a result item".into()),

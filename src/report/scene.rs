@@ -164,7 +164,6 @@ pub(crate) fn declared(dir: &Path) -> Option<Result<ModelDeclarations, String>> 
     Some(serde_json::from_str(&text).map_err(|e| format!("not a model declaration: {e}")))
 }
 
-
 /// A mode of the rotor marked on the spectra.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bending {

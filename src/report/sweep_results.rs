@@ -29,7 +29,9 @@ fn declared_columns(dir: &Path, json: &serde_json::Value) -> Vec<Derived> {
     let cases = json.get("cases").and_then(|c| c.as_array()).cloned().unwrap_or_default();
     let first = cases.iter().find(|c| c.get("status").and_then(|s| s.as_str()) == Some("completed"));
     let Some(case_dir) = first.and_then(|c| c.get("dir")).and_then(|d| d.as_str()) else { return Vec::new() };
-    let Some(Ok(declared)) = super::scene::declared(&dir.join("cases").join(case_dir)) else { return Vec::new() };
+    let Some(Ok(declared)) = super::scene::declared(&dir.join("cases").join(case_dir)) else {
+        return Vec::new();
+    };
     let mut out = Vec::new();
     for d in &declared.components {
         for item in d.sections.iter().flat_map(|s| &s.items) {
@@ -116,7 +118,11 @@ pub(super) fn derived_section(
             for (g, mut p) in groups {
                 p.sort_by(|a, b| a.0.total_cmp(&b.0));
                 let label = if g.is_empty() { d.label.clone() } else { format!("{}, {g}", d.label) };
-                chart = chart.line(&label, p.iter().map(|q| q.0).collect::<Vec<_>>(), p.iter().map(|q| q.1).collect::<Vec<_>>());
+                chart = chart.line(
+                    &label,
+                    p.iter().map(|q| q.0).collect::<Vec<_>>(),
+                    p.iter().map(|q| q.1).collect::<Vec<_>>(),
+                );
                 any = true;
             }
         }
@@ -133,7 +139,10 @@ pub(super) fn derived_section(
                 html.push_str("<figure><img src=\"report/derived.png\" alt=\"derived results\"><figcaption>The values the components declare in their result tables (each case's <code>metrics.json</code> <code>components</code>, the <code>sweep.csv</code> columns), one panel per unit; a logarithmic axis where the values span more than a decade.</figcaption></figure>\n");
                 image = Some(path);
             }
-            Err(e) => html.push_str(&format!("<p class=\"absent\">{}</p>\n", text(&format!("derived.png not drawn: {e:#}")))),
+            Err(e) => html.push_str(&format!(
+                "<p class=\"absent\">{}</p>\n",
+                text(&format!("derived.png not drawn: {e:#}"))
+            )),
         }
     }
     let mut head: Vec<&str> = vec!["case"];
@@ -142,7 +151,11 @@ pub(super) fn derived_section(
         .iter()
         .map(|r| {
             let mut cells = vec![esc(r.get(1).map_or("", String::as_str))];
-            cells.extend(derived.iter().map(|(c, d)| format!("{} {}", esc(r.get(*c).map_or("", String::as_str)), esc(&d.unit))));
+            cells.extend(
+                derived
+                    .iter()
+                    .map(|(c, d)| format!("{} {}", esc(r.get(*c).map_or("", String::as_str)), esc(&d.unit))),
+            );
             cells
         })
         .collect();

@@ -73,7 +73,10 @@ pub fn assemble(out: &Path, plan: &Plan) -> Result<Outcome> {
             let context = || format!("case {} ({})", case.index, case.label);
             let (a, results) = if status == "completed" {
                 let r = results::run_results_in(&dir).with_context(context)?;
-                (Some(analyse(&dir, &names).with_context(context)?), results::scalar_columns(&results::results_object(&r)))
+                (
+                    Some(analyse(&dir, &names).with_context(context)?),
+                    results::scalar_columns(&results::results_object(&r)),
+                )
             } else {
                 (None, Vec::new())
             };

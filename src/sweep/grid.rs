@@ -342,8 +342,10 @@ mod tests {
         let v = Vary::parse("left.dynamics.preload+right.dynamics.preload=250N,1180N").unwrap();
         assert_eq!(v.keys().collect::<Vec<_>>(), ["left.dynamics.preload", "right.dynamics.preload"]);
         // linked keys, each its own part
-        let v = Vary::parse(r#"p.force+left.quasistatic.load.axial=["5 N","0 N","0 N"]|5N,["7 N","0 N","0 N"]|7N"#)
-            .unwrap();
+        let v = Vary::parse(
+            r#"p.force+left.quasistatic.load.axial=["5 N","0 N","0 N"]|5N,["7 N","0 N","0 N"]|7N"#,
+        )
+        .unwrap();
         assert_eq!(v.values.len(), 2);
         assert_eq!(
             v.values_per_key(&v.values[1]),

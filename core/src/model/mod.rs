@@ -20,7 +20,8 @@ pub use channel::{Channel, ChannelSource};
 pub use compiled::{ElementFilter, Model};
 pub use component::Component;
 pub use declare::{
-    Declarations, Limit, ModelDeclarations, Per, Reference, ResultValue, SectionDecl, SectionItem, SignalGroup,
+    Declarations, Limit, ModelDeclarations, Per, Reference, ResultValue, SectionDecl, SectionItem,
+    SignalGroup,
 };
 pub use energy::Energy;
 pub use operating::{Frequency, OperatingReport, OperatingRequest, RunRecord, SolutionDisplacements};

@@ -380,7 +380,9 @@ impl BearingGeometry {
         for (key, c, f) in
             [("geometry.inner_race_clearance", ci, fi), ("geometry.outer_race_clearance", co, fo)]
         {
-            if !(c >= 0.0 && c < (f - 0.5) * d) {
+            // a deep groove's interference (negative radial clearance) makes them negative
+            let lowest = if deep_groove.is_some() { -(f - 0.5) * d } else { 0.0 };
+            if !(c >= lowest && c < (f - 0.5) * d) {
                 return Err(err(
                     key,
                     format!(

@@ -412,9 +412,7 @@ mod tests {
         let spec = LifeSpec::default();
         let quasi = bearing_life(&g, &s, &spec).unwrap().reference.life_mrev;
         let h = |q: f64| -> Vec<f64> {
-            (0..200)
-                .map(|k| if k < 100 { q } else { q * (1.0 + 0.2 * (0.3 * k as f64).sin()) })
-                .collect()
+            (0..200).map(|k| if k < 100 { q } else { q * (1.0 + 0.2 * (0.3 * k as f64).sin()) }).collect()
         };
         let hi: Vec<Vec<f64>> = s.balls.iter().map(|b| h(b.load_inner)).collect();
         let ho: Vec<Vec<f64>> = s.balls.iter().map(|b| h(b.load_outer)).collect();

@@ -205,19 +205,33 @@ fn life_against_radial_clearance_peaks_at_a_small_interference() {
     let life = |pd: f64| {
         let g = bearing(pd);
         let jh = JonesHarris::new(g.clone(), 1.0, at_rest());
-        let dofs = [RingDof::Force(0.0), RingDof::Force(0.0), RingDof::Force(-fr), RingDof::Force(0.0), RingDof::Force(0.0)];
+        let dofs = [
+            RingDof::Force(0.0),
+            RingDof::Force(0.0),
+            RingDof::Force(-fr),
+            RingDof::Force(0.0),
+            RingDof::Force(0.0),
+        ];
         let s = jh.solve(&Operating { speed: 0.0, dofs }).unwrap_or_else(|e| panic!("P_d {pd}: {e}"));
         let loaded = s.balls.iter().filter(|b| b.load_inner > 1e-6).count();
         (bearing_life(&g, &s, &LifeSpec::default()).unwrap().reference_rating_life_mrev, loaded)
     };
-    let pds = [40e-6, 20e-6, 10e-6, 5e-6, 0.0, -2.5e-6, -5e-6, -7.5e-6, -10e-6, -15e-6, -20e-6, -30e-6];
+    let pds = [
+        40e-6, 20e-6, 10e-6, 0.0, -5e-6, -10e-6, -12.5e-6, -15e-6, -17.5e-6, -20e-6, -22.5e-6, -30e-6, -40e-6,
+    ];
     let lives: Vec<(f64, usize)> = pds.iter().map(|&p| life(p)).collect();
     for (p, (l, n)) in pds.iter().zip(&lives) {
         println!("measured: P_d {:+.1} µm: L10r {l:.1} Mrev, {n} balls loaded", p * 1e6);
     }
     let best = (0..pds.len()).max_by(|&i, &j| lives[i].0.total_cmp(&lives[j].0)).unwrap();
-    assert!(pds[best] < 0.0 && pds[best] >= -10e-6, "optimum at {} µm", pds[best] * 1e6);
-    // play and heavy interference both lose against the optimum
-    assert!(lives[0].0 < lives[best].0 && lives[11].0 < lives[best].0);
-    assert!(lives[11].0 < lives[4].0, "heavy interference is worse than zero clearance");
+    // the optimum is an interference, smaller than the radial deflection at zero clearance
+    // (30.2 µm at 4 kN, `radial_load_zone_and_stiffness`): here −17.5 µm, 6 balls loaded
+    assert_eq!(pds[best], -17.5e-6, "optimum at {} µm", pds[best] * 1e6);
+    // play and heavy interference both lose against the optimum; heavy interference falls
+    // below zero clearance
+    assert!(lives[0].0 < 0.7 * lives[best].0 && lives[12].0 < lives[3].0, "{lives:?}");
+    // regression values (Mrev) at 40 µm play, zero, the optimum and 40 µm interference
+    for (k, want) in [(0, 409.7), (3, 546.4), (8, 601.8), (12, 259.3)] {
+        assert!((lives[k].0 / want - 1.0).abs() < 1e-3, "{k}: {}", lives[k].0);
+    }
 }

@@ -22,7 +22,11 @@ pub const ALONG_POINTS: usize = 40;
 
 impl BallBearingComponent {
     /// The `life` run results (module documentation).
-    pub(super) fn run_life(&self, record: &RunRecord<'_>, request: &OperatingRequest<'_>) -> Result<Value, BuildError> {
+    pub(super) fn run_life(
+        &self,
+        record: &RunRecord<'_>,
+        request: &OperatingRequest<'_>,
+    ) -> Result<Value, BuildError> {
         let g = self.geometry().map_err(build_error)?;
         let speed = request.speed_for(self.quasistatic.speed.map(|s| s.value()), self.node.as_deref());
         let rpm = speed.abs() * 30.0 / std::f64::consts::PI;
@@ -63,7 +67,9 @@ impl BallBearingComponent {
         };
         let vi: Vec<&[f64]> = hi.iter().map(Vec::as_slice).collect();
         let vo: Vec<&[f64]> = ho.iter().map(Vec::as_slice).collect();
-        let fail = |e: raceway_tribology::life::LifeError| BuildError::at("life", format!("bearing `{}`: {e}", self.name));
+        let fail = |e: raceway_tribology::life::LifeError| {
+            BuildError::at("life", format!("bearing `{}`: {e}", self.name))
+        };
         let run = run_reference_life(&g, &vi, &vo, &self.life).map_err(fail)?;
         let along = run_reference_life_along(&g, &vi, &vo, &self.life, ALONG_POINTS).map_err(fail)?;
         life["reference_rating_life_mrev"] = json!(run.life_mrev);
