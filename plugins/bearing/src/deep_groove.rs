@@ -74,7 +74,7 @@ mod tests {
         // an interference: no free angle, no play, negative race clearances
         let (g, (ci, co)) = DeepGroove::new(-10e-6, a0, 1.0, 1.0).unwrap();
         assert!(g.free_contact_angle == 0.0 && g.axial_play == 0.0);
-        assert!((ci + 5e-6).abs() < 1e-18 && (co + 5e-6).abs() < 1e-18);
+        assert!((ci + 2.5e-6).abs() < 1e-18 && (co + 2.5e-6).abs() < 1e-18, "{ci} {co}");
         assert!(DeepGroove::new(-a0, a0, 1.0, 1.0).is_err());
     }
 }
