@@ -8,7 +8,7 @@ use raceway_core::scene::LoadedScene;
 use std::path::PathBuf;
 use std::time::Duration;
 
-#[path = "../tests/support/large_scene.rs"]
+#[path = "../tests/suite/support/large_scene.rs"]
 mod large_scene;
 
 // the facade registers every plugin's types, as the CLI does

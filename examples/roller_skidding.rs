@@ -9,9 +9,9 @@
 //!
 //!   cargo run --example roller_skidding -- out/roller-skidding
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../tests/suite/common/mod.rs"]
 mod common;
-#[path = "../tests/support/roller_skid.rs"]
+#[path = "../tests/suite/support/roller_skid.rs"]
 mod roller_skid;
 
 use raceway::plot::Chart;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the Python package (python/, distribution raceway-dynamics, import raceway) in a venv
-# under target/ and runs its pytest suite. Run by tests/python_package.rs, so the README's one
+# under target/ and runs its pytest suite. Run by tests/suite/python_package.rs, so the README's one
 # test command (`cargo test --workspace`) runs it; it can run alone too:
 #
 #   bash scripts/python-check.sh

@@ -26,6 +26,8 @@
 #      directly (not through Slurm): sweep.csv, sweep.json, plan.json, waterfall*.npy, ...;
 #   4. stops what it started (jobs, slurmd, slurmctld, munged) on every way out (trap).
 #
+# `--install-only` does step 1 and stops (`slurm-check: installed (N s)` or the skip line).
+#
 # It prints one line: `slurm-check: ok (...)`, `slurm-check: FAILED: ...` (exit 1; the logs
 # that tell why go to stderr first) or, where Slurm cannot be installed or started on this
 # machine, `slurm-check: skipped: <why>` (exit 0). Progress goes to stderr.
@@ -48,8 +50,13 @@ root=$(git rev-parse --show-toplevel 2>/dev/null) && [ -f "$root/scenes/quicksta
     root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 RACEWAY=${RACEWAY:-target/release/raceway}
 case $RACEWAY in /*) ;; *) RACEWAY=$root/$RACEWAY ;; esac
-[ -x "$RACEWAY" ] || fail "no raceway binary at $RACEWAY (cargo build --release, or set RACEWAY)"
-"$RACEWAY" sweep --help 2>/dev/null | grep -q -- '--resume' || fail "$RACEWAY has no sweep --resume"
+# --install-only: step 1 alone (CI starts it first, so that apt's downloads overlap the build).
+install_only=0
+[ "${1:-}" = --install-only ] && install_only=1
+if [ $install_only = 0 ]; then
+    [ -x "$RACEWAY" ] || fail "no raceway binary at $RACEWAY (cargo build --release, or set RACEWAY)"
+    "$RACEWAY" sweep --help 2>/dev/null | grep -q -- '--resume' || fail "$RACEWAY has no sweep --resume"
+fi
 
 N=3
 scene=$root/scenes/quickstart-jeffcott.toml # absolute: the scene path is part of the plan
@@ -104,6 +111,7 @@ if ! have_slurm; then
         skip "apt-get install slurm-wlm munge failed: $(tail -n 1 log/apt.log)"
     have_slurm || skip "slurm-wlm installed no slurmctld, slurmd, sbatch or munged"
 fi
+[ $install_only = 1 ] && { echo "slurm-check: installed ($((SECONDS - started_at)) s)"; exit 0; }
 
 # Never talk to another Slurm: our own config, no variables of an enclosing job.
 for v in $(compgen -e | grep '^SLURM_' | grep -v '^SLURM_CHECK_'); do unset "$v"; done

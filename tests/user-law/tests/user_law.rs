@@ -73,7 +73,7 @@ traction = { type = "user_linear", slope = "0.1 s/m" }
 #[test]
 fn user_law_is_used_from_a_scene_file() {
     // Reference: m·v̇ = N·μ⃗ = −slope·N·v ⇒ v(t) = v0·e^(−slope·N·t/m), rate 0.1·10/2 = 0.5 1/s.
-    // Tolerance 1e-7 relative (the engine's default tolerances; tests/custom_element.rs).
+    // Tolerance 1e-7 relative (the engine's default tolerances; tests/suite/custom_element.rs).
     let s = LoadedScene::from_str(SCENE, "user-law.toml", Default::default(), &[])
         .unwrap_or_else(|e| panic!("{e}"));
     let dir = tempfile::tempdir().unwrap();

@@ -4,7 +4,7 @@
 //! Each element's **loss** is the power its forces take from the bodies they act on, less the
 //! rate of the energy its Hertz contacts store: −Σ F·v − Σ F_elastic·δ̇. That is exactly what
 //! the model dissipates, so the balance drive = Σ losses + d(kinetic + potential energy)/dt
-//! holds (checked in `tests/power_balance.rs`). By mechanism:
+//! holds (checked in `tests/suite/power_balance.rs`). By mechanism:
 //! - ball–race: the strips' traction × slip (sliding and spin, the traction law's coefficients
 //!   at the strips' slip velocities) and the contact damping (c δ̇², and while the normal force
 //!   is clipped at zero the elastic force's rate, which the clip throws away);

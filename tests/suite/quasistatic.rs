@@ -299,7 +299,7 @@ fn varying_compliance_repeats_at_the_ball_pass_period() {
 
 /// `raceway quasistatic --traction`: the dynamic bearing's traction-consistent steady state as a
 /// table and as JSON (its figures are checked against the dynamic run in
-/// `tests/dynamic_bearing.rs`); a spring bearing is refused with the key to add.
+/// `tests/suite/dynamic_bearing.rs`); a spring bearing is refused with the key to add.
 #[test]
 fn quasistatic_traction_table_json_and_errors() {
     let axial = scene("bearing-axial-preload.toml");

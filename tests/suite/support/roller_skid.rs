@@ -1,6 +1,6 @@
 //! The cage slip of `scenes/crb-dynamic.toml` at 10000 rpm under a radial load, shared by
-//! `examples/roller_skidding.rs` (the figure) and `tests/roller_dynamics.rs` (the regression).
-//! Needs the tests' `common` module beside it.
+//! `examples/roller_skidding.rs` (the figure) and `tests/suite/roller_dynamics.rs` (the regression).
+//! Needs the tests' `common` module at the crate root (`crate::common`).
 
 use raceway_core::scene::{LoadedScene, Override};
 use std::path::{Path, PathBuf};
@@ -46,7 +46,7 @@ pub fn slip_history(load: f64, ms: f64, extra: &[&str]) -> Vec<(f64, f64)> {
     let mut out = [0.0];
     let mut buf = Vec::new();
     let mut history = Vec::new();
-    super::common::integrate(&loaded, 5e-5, |t, y, m| {
+    crate::common::integrate(&loaded, 5e-5, |t, y, m| {
         m.read_channels(t, y, std::slice::from_ref(&ch), &mut out, &mut buf);
         history.push((t, 1.0 - out[0] / kinematic));
     });

@@ -2,7 +2,7 @@
 //! analyses and the static-equilibrium start, spring preloads (a preloaded `spring_damper`, a
 //! bearing's `preload_kind = "spring"`), and the spindle scene.
 
-mod common;
+use crate::common;
 
 use raceway_bearing as _;
 

@@ -4,7 +4,7 @@
 //! (Over 600 lines, kept whole: one idea, the elastic rotor's validation cases, which share the
 //! scenes and helpers at the top.)
 
-mod common;
+use crate::common;
 
 // Register the bearing plugin's components in this test binary (typetag).
 use raceway_bearing as _;

@@ -1,6 +1,6 @@
 //! Penalty contact between parry3d shapes: a ball on a floor.
 
-mod common;
+use crate::common;
 
 use common::{integrate, load};
 

@@ -4,9 +4,8 @@
 //! azimuths, energy conservation without friction and damping, and the cage slip as the load
 //! falls at speed. Run with `-- --nocapture` to see the measured figures.
 
-mod common;
-#[path = "support/roller_skid.rs"]
-mod roller_skid;
+use crate::common;
+use crate::support::roller_skid;
 
 use raceway_core::model::Model;
 use raceway_core::scene::{LoadedScene, Override};

@@ -55,6 +55,43 @@ pub fn integrate_model(
     (model, integ.y().to_vec(), stats)
 }
 
+/// Integrate a loaded scene, sampling every `dt`, and hand `f(t, values)` the named channels at
+/// every sample from `from` (s) on. Returns the integrator's statistics.
+pub fn sample_channels<S: AsRef<str>>(
+    scene: &LoadedScene,
+    names: &[S],
+    dt: f64,
+    from: f64,
+    mut f: impl FnMut(f64, &[f64]),
+) -> raceway_core::solver::Stats {
+    let model = scene.build().unwrap_or_else(|e| panic!("{e}"));
+    let specs: Vec<_> = names
+        .iter()
+        .map(|n| {
+            let n = n.as_ref();
+            model.channels().iter().find(|c| c.name == n).unwrap_or_else(|| panic!("no channel {n}")).clone()
+        })
+        .collect();
+    let (mut out, mut buf) = (vec![0.0; names.len()], Vec::new());
+    let (_, _, stats) = integrate_model(scene, model, dt, |t, y, m| {
+        if t >= from {
+            m.read_channels(t, y, &specs, &mut out, &mut buf);
+            f(t, &out);
+        }
+    });
+    stats
+}
+
+/// Means of the named channels over the samples (every `dt`) from `from` (s) on.
+pub fn channel_means<S: AsRef<str>>(scene: &LoadedScene, names: &[S], dt: f64, from: f64) -> Vec<f64> {
+    let (mut sums, mut count) = (vec![0.0; names.len()], 0usize);
+    sample_channels(scene, names, dt, from, |_, v| {
+        sums.iter_mut().zip(v).for_each(|(s, v)| *s += v);
+        count += 1;
+    });
+    sums.iter().map(|s| s / count as f64).collect()
+}
+
 /// Integrate a loaded scene and return the largest relative change of its total mechanical
 /// energy from the start (sampled every `dt`), with the integrator's statistics.
 pub fn energy_drift(scene: &LoadedScene, dt: f64) -> (f64, f64, raceway_core::solver::Stats) {

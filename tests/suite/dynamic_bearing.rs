@@ -7,7 +7,7 @@
 //! (Over 600 lines, kept whole: one idea, the dynamic bearing's validation on one scene, whose
 //! cases share its runs and helpers.)
 
-mod common;
+use crate::common;
 
 use raceway_bearing as _;
 use raceway_bearing::component::bearings_in;
@@ -43,19 +43,8 @@ fn channel(model: &Model, name: &str) -> usize {
 
 /// Integrate a scene and hand `f` the named channels at every 0.1 ms sample of its last half.
 fn second_half(loaded: &LoadedScene, names: &[String], mut f: impl FnMut(&[f64])) {
-    let model = loaded.build().unwrap();
-    let chans = model.channels();
-    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
-    drop(model);
     let t_end = loaded.scene.simulation.duration.value();
-    let mut out = vec![0.0; sel.len()];
-    let mut buf = Vec::new();
-    common::integrate(loaded, 1e-4, |t, y, m| {
-        if t >= 0.5 * t_end {
-            m.read_channels(t, y, &sel, &mut out, &mut buf);
-            f(&out);
-        }
-    });
+    common::sample_channels(loaded, names, 1e-4, 0.5 * t_end, |_, out| f(out));
 }
 
 /// Mean over the last half of a run of per-ball signals: (Q_i, Q_o, α_i, α_o, cage speed).
@@ -178,7 +167,6 @@ fn radial_load_shows_the_varying_compliance_frequency() {
         "preload.force=[\"1180 N\", \"0 N\", \"-2000 N\"]",
     ]);
     let g = bearings_in(&loaded).unwrap()[0].component.geometry().unwrap();
-    let model = loaded.build().unwrap();
     let mut names = vec![
         "left.outer_race.force.y".to_string(),
         "left.outer_race.force.z".into(),
@@ -188,21 +176,15 @@ fn radial_load_shows_the_varying_compliance_frequency() {
         names.push(format!("left.inner_race.ball{j}.contact_angle"));
         names.push(format!("left.outer_race.ball{j}.contact_angle"));
     }
-    let sel: Vec<_> = names.iter().map(|n| model.channels()[channel(&model, n)].clone()).collect();
-    drop(model);
     let rate = 20e3;
     let (mut fy, mut fz) = (Vec::new(), Vec::new());
     let (mut cage, mut alpha, mut n) = (0.0, 0.0, 0.0);
-    let (mut out, mut buf) = (vec![0.0; sel.len()], Vec::new());
-    common::integrate(&loaded, 1.0 / rate, |t, y, m| {
-        if t >= 0.01 {
-            m.read_channels(t, y, &sel, &mut out, &mut buf);
-            fy.push(out[0]);
-            fz.push(out[1]);
-            cage += out[2];
-            alpha += out[3..].iter().sum::<f64>() / (2 * Z) as f64;
-            n += 1.0;
-        }
+    common::sample_channels(&loaded, &names, 1.0 / rate, 0.01, |_, out| {
+        fy.push(out[0]);
+        fz.push(out[1]);
+        cage += out[2];
+        alpha += out[3..].iter().sum::<f64>() / (2 * Z) as f64;
+        n += 1.0;
     });
     let (cage, alpha) = (cage / n, alpha / n);
     let fs = 10000.0 / 60.0;
@@ -265,27 +247,20 @@ fn cage_whirls_steadily_at_high_preload_and_wanders_at_low() {
             &format!("left.quasistatic.load={{axial=\"{preload} N\"}}"),
             &format!("preload.force=[\"{preload} N\", \"0 N\", \"0 N\"]"),
         ]);
-        let model = loaded.build().unwrap();
         let mut names = vec![
             "left.land.cage_centre.y".to_string(),
             "left.land.cage_centre.z".into(),
             "left.land.cage_speed".into(),
         ];
         names.extend((0..Z).map(|j| format!("left.pockets.ball{j}.pocket_force")));
-        let sel: Vec<_> = names.iter().map(|n| model.channels()[channel(&model, n)].clone()).collect();
-        drop(model);
         let (mut t, mut y, mut z, mut w) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut pocket_peak: f64 = 0.0;
-        let (mut out, mut buf) = (vec![0.0; sel.len()], Vec::new());
-        common::integrate(&loaded, 5e-5, |ts, ys, m| {
-            if ts >= 0.05 {
-                m.read_channels(ts, ys, &sel, &mut out, &mut buf);
-                t.push(ts);
-                y.push(out[0]);
-                z.push(out[1]);
-                w.push(out[2]);
-                pocket_peak = out[3..].iter().fold(pocket_peak, |a, &b| a.max(b));
-            }
+        common::sample_channels(&loaded, &names, 5e-5, 0.05, |ts, out| {
+            t.push(ts);
+            y.push(out[0]);
+            z.push(out[1]);
+            w.push(out[2]);
+            pocket_peak = out[3..].iter().fold(pocket_peak, |a, &b| a.max(b));
         });
         let (r, spread, speed, resid) = whirl(&t, &y, &z);
         let wm = w.iter().sum::<f64>() / w.len() as f64;
@@ -314,22 +289,7 @@ fn scene_text(extra: &str, sets: &[&str]) -> LoadedScene {
 
 /// Mean of named channels over t ≥ `from`.
 fn means(loaded: &LoadedScene, names: &[&str], from: f64) -> Vec<f64> {
-    let model = loaded.build().unwrap();
-    let sel: Vec<_> = names.iter().map(|n| model.channels()[channel(&model, n)].clone()).collect();
-    drop(model);
-    let mut sums = vec![0.0; names.len()];
-    let mut n = 0.0;
-    let (mut out, mut buf) = (vec![0.0; sel.len()], Vec::new());
-    common::integrate(loaded, 5e-5, |t, y, m| {
-        if t >= from {
-            m.read_channels(t, y, &sel, &mut out, &mut buf);
-            for (s, v) in sums.iter_mut().zip(&out) {
-                *s += v;
-            }
-            n += 1.0;
-        }
-    });
-    sums.iter().map(|s| s / n).collect()
+    common::channel_means(loaded, names, 5e-5, from)
 }
 
 /// Two bearings of different geometry in one scene (the Table-2 left bearing at 1180 N and the

@@ -3,7 +3,7 @@
 //! its Jones–Harris equivalent; a run starts from the static equilibrium of that equivalent.
 //! Run with `-- --nocapture` for the measured figures.
 
-mod common;
+use crate::common;
 
 use raceway_bearing as _;
 use raceway_bearing::component::bearings_in;

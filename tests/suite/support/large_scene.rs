@@ -1,6 +1,6 @@
 //! A generated scene of about `bytes` bytes: a chain of rigid bodies on springs, one
 //! `[[component]]` and one `[[element]]` per link, so the file has many keys (the loader's line
-//! index is what a large file exercises). Shared by `tests/scene_loading.rs` and
+//! index is what a large file exercises). Shared by `tests/suite/scene_loading.rs` and
 //! `benches/scene.rs`.
 
 /// The scene text, and the number of links.

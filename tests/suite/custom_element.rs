@@ -2,7 +2,7 @@
 //! tag from a TOML scene (DESIGN.md idea 2: users bring their own laws from their own crate).
 //! Also: a run that fails keeps what it recorded, and says when and where it failed.
 
-mod common;
+use crate::common;
 
 use raceway_core::element::{ForceElement, SignalSpec};
 use raceway_core::math::Vec3;

@@ -1,7 +1,7 @@
 //! Scene loading after the papercuts of issues 12 and 18: messages that show the right form with
 //! the scene's own names, errors that name the key and quantity at fault, positions of invalid
 //! UTF-8, and line numbers in large files (whose loading was quadratic; `benches/scene.rs`
-//! measures it). Style of `tests/scene_errors.rs`: a valid scene broken in one place.
+//! measures it). Style of `tests/suite/scene_errors.rs`: a valid scene broken in one place.
 
 use raceway_core::scene::{LoadedScene, SceneError};
 use std::path::PathBuf;
@@ -9,8 +9,7 @@ use std::path::PathBuf;
 // Link the facade (and through it every plugin), as the CLI does.
 use raceway as _;
 
-#[path = "support/large_scene.rs"]
-mod large_scene;
+use crate::support::large_scene;
 
 const FILE: &str = "test.toml";
 

@@ -4,7 +4,7 @@
 //! `body`); every path `crate::m` (also inside `use crate::{a, b::c}` and `super::`
 //! chains that climb to the crate root) outside comments and `#[cfg(test)]` tails is an edge
 //! to `m`. The test fails with the circle it finds. Run it alone with
-//! `cargo test --test module_graph`. Paths inside one folder (`super::x` from `model/builder.rs`)
+//! `cargo test --workspace --test suite module_graph::`. Paths inside one folder (`super::x` from `model/builder.rs`)
 //! stay inside their module and are not edges: a folder is one level.
 
 use std::collections::BTreeMap;

@@ -1,7 +1,7 @@
 //! Validation of the generic engine against closed-form solutions. Each test names its
 //! reference and tolerance; VALIDATION.md lists them with the command that runs them.
 
-mod common;
+use crate::common;
 
 use common::{fit_harmonic, integrate, load, load_with};
 use raceway_core::math::{Vec3, quat_from_slice};

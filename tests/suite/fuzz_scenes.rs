@@ -13,7 +13,7 @@
 //! debug-build CPU per step, so 5000 steps (8.7 s) passed or failed with the machine's load.
 //!
 //! In CI it runs for `RACEWAY_FUZZ_SECONDS` (default 20) seconds; the longer documented run is
-//! `RACEWAY_FUZZ_SECONDS=600 cargo test --release --test fuzz_scenes -- --nocapture`
+//! `RACEWAY_FUZZ_SECONDS=600 cargo test --workspace --release --test suite fuzz_scenes:: -- --nocapture`
 //! (VALIDATION.md, "Reliability").
 
 use raceway_bearing as _;

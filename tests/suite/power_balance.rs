@@ -4,7 +4,7 @@
 //! ADORE traction, films, damping), integrated by Simpson's rule on dense-output samples. Run with
 //! `-- --nocapture` to see the figures (VALIDATION.md, issue 16).
 
-mod common;
+use crate::common;
 
 use raceway_bearing::component::bearings_in;
 use raceway_bearing::rating_life::{LifeSpec, bearing_life, contact_load_channels, run_reference_life};

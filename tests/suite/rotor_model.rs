@@ -3,7 +3,7 @@
 //! `raceway modal --out`, the run report's rotor section), and the bearings marked on the mode
 //! shapes.
 
-mod common;
+use crate::common;
 
 use raceway::plot::rotor_model::{MarkKind, RotorModel};
 use raceway_bearing as _;

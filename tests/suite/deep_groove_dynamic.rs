@@ -6,7 +6,7 @@
 //! `deep_groove.rs` checks against Harris' closed forms), and the two thrust directions must
 //! mirror each other.
 
-mod common;
+use crate::common;
 
 use raceway_bearing as _;
 use std::process::Command;
@@ -50,23 +50,8 @@ force = ["2000 N", "0 N", "0 N"]
 /// Means over the second half of a run of `channels`, with the scene overridden by `sets`.
 fn late_means(sets: &[&str], channels: &[&str]) -> Vec<f64> {
     let scene = common::load_with(SCENE, sets);
-    let model = scene.build().unwrap_or_else(|e| panic!("{e}"));
-    let specs: Vec<_> = channels
-        .iter()
-        .map(|n| model.channels().iter().find(|c| c.name == *n).unwrap_or_else(|| panic!("{n}")).clone())
-        .collect();
-    drop(model);
     let t_end = scene.scene.simulation.duration.value();
-    let (mut sums, mut count) = (vec![0.0; channels.len()], 0usize);
-    let (mut out, mut buf) = (vec![0.0; channels.len()], Vec::new());
-    common::integrate(&scene, 5e-5, |t, y, m| {
-        if t >= 0.5 * t_end {
-            m.read_channels(t, y, &specs, &mut out, &mut buf);
-            sums.iter_mut().zip(&out).for_each(|(s, v)| *s += v);
-            count += 1;
-        }
-    });
-    sums.iter().map(|s| s / count as f64).collect()
+    common::channel_means(&scene, channels, 5e-5, 0.5 * t_end)
 }
 
 /// The Jones–Harris solution of the scene at its speed (the `quasistatic` JSON's bearing).

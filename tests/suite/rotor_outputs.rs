@@ -2,7 +2,7 @@
 //! roots, each crossing with its damping ratio; the mass properties of `raceway info` against a
 //! hand computation; lateral modes only; a rotor free to slide axially in `modal`.
 
-mod common;
+use crate::common;
 
 use raceway_core::analysis::{
     MAX_CRITICAL_DAMPING_RATIO, Whirl, campbell, campbell_with_damping_limit, modal, static_deflection,
