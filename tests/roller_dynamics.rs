@@ -206,3 +206,184 @@ fn land_riding_cage_errors_name_their_keys() {
     let model = scene(&[roller_skid::OUTER_LAND]).build().unwrap();
     channel(&model, "crb.land.torque");
 }
+
+/// The misaligned case: the shaft free to tilt under 5 N m about z with the 2000 N radial load,
+/// started from the quasi-static solution under the same loads (about 1.2 mrad between the races).
+const MISALIGNED: [&str; 3] = [
+    "shaft.fixed=[\"u_x\"]",
+    "crb.quasistatic.load={radial_y=\"-2000 N\", moment_z=\"5 N m\"}",
+    "load.moment=[\"0 N m\",\"0 N m\",\"5 N m\"]",
+];
+
+/// "Show": roller skew under misalignment. The most loaded roller (whichever it is at each 50 µs
+/// sample from 6 to 12 ms): the misalignment between its races (outer-race tilt less inner-race
+/// tilt), its skew against the inner race, and its skew against its own pocket (from the roller's
+/// and the cage's poses). Checks: the misalignment is the quasi-static one (−1.1 … −1.3 mrad);
+/// the skew is negative (the +x end trails, −ψ) and of the order of the published 0.01–0.1°
+/// (here between 0.2 and 5 mrad); the roller stays clear of its pocket walls (|skew against the
+/// pocket| below the geometric limit C_p/l = 0.3/11 = 27 mrad, by far: the pocket film alone holds
+/// it); regression values of the means. The skew is **not a steady value** of the model: the
+/// races give no first-order skew stiffness, the loaded roller follows its pocket, and the
+/// roller-guided cage tilts slowly and freely (VALIDATION.md: up to 9 mrad in 70 ms, carrying the
+/// loaded roller's skew between −6 and +0.5 mrad), so this 12 ms window is a regression of the
+/// transient, not a converged skew.
+#[test]
+fn roller_skew_under_misalignment_has_sign_and_order() {
+    let mut sets = vec!["simulation.duration=\"12 ms\""];
+    sets.extend(MISALIGNED);
+    let loaded = scene(&sets);
+    let model = loaded.build().unwrap();
+    let chans = model.channels();
+    let mut names = Vec::new();
+    for j in 0..Z {
+        for s in [
+            "inner_race.roller{j}.load",
+            "inner_race.roller{j}.skew",
+            "inner_race.roller{j}.tilt",
+            "outer_race.roller{j}.tilt",
+        ] {
+            names.push(format!("crb.{}", s.replace("{j}", &j.to_string())));
+        }
+    }
+    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
+    drop(model);
+    let (mut out, mut buf) = (vec![0.0; sel.len()], Vec::new());
+    let (mut skew, mut mis, mut pocket, mut worst_pocket, mut n) = (0.0, 0.0, 0.0, 0.0f64, 0.0);
+    common::integrate(&loaded, 5e-5, |t, y, m| {
+        if t < 6e-3 {
+            return;
+        }
+        m.read_channels(t, y, &sel, &mut out, &mut buf);
+        let j = (0..Z).max_by(|&a, &b| out[4 * a].total_cmp(&out[4 * b])).unwrap();
+        let poses = m.rigid_poses(y);
+        let pose = |name: &str| poses.iter().find(|p| p.0 == name).unwrap().2;
+        let cage = pose("crb_cage");
+        let axis =
+            cage.inverse_transform_vector(&(pose(&format!("crb_roller{j}")) * raceway_core::math::Vec3::x()));
+        let (s, c) = (2.0 * std::f64::consts::PI * j as f64 / Z as f64).sin_cos();
+        let against_pocket = axis.dot(&raceway_core::math::Vec3::new(0.0, -s, c));
+        skew += out[4 * j + 1];
+        mis += out[4 * j + 3] - out[4 * j + 2];
+        pocket += against_pocket;
+        worst_pocket = worst_pocket.max(against_pocket.abs());
+        n += 1.0;
+    });
+    let (skew, mis, pocket) = (skew / n, mis / n, pocket / n);
+    eprintln!(
+        "measured 6-12 ms, most loaded roller: misalignment {:.4} mrad, skew against the inner race {:.4} mrad ({:.4} deg), against its pocket {:.4} mrad (worst {:.4})",
+        1e3 * mis,
+        1e3 * skew,
+        skew.to_degrees(),
+        1e3 * pocket,
+        1e3 * worst_pocket
+    );
+    assert!(mis < -1.1e-3 && mis > -1.3e-3, "misalignment {mis}");
+    assert!(skew < -2e-4 && skew > -5e-3, "skew {skew}");
+    assert!(worst_pocket < 0.1 * 0.3 / 11.0, "against the pocket {worst_pocket}");
+    // regression (this model, 2026-12-17)
+    assert!((skew - SKEW_REF).abs() < 2e-5 && (mis - MIS_REF).abs() < 2e-6, "{skew} {mis}");
+}
+
+const SKEW_REF: f64 = -1.5658e-3;
+const MIS_REF: f64 = -1.2221e-3;
+
+/// Measurement, not a test (VALIDATION.md, "Roller skew under misalignment"): the misaligned
+/// bearing's most loaded roller, 1 ms means of its load, skew and tilt against both races, its
+/// skew against its pocket, the cage axis, pocket and flange loads, and roller 0's history.
+/// `SKEW_MS` sets the run length (default 10), `SKEW_SET` one more `--set` (the land-riding cage):
+/// `SKEW_MS=150 cargo test --test roller_dynamics skew_diagnostic -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn skew_diagnostic() {
+    let ms: f64 = std::env::var("SKEW_MS").ok().and_then(|s| s.parse().ok()).unwrap_or(10.0);
+    let dur = format!("simulation.duration=\"{ms} ms\"");
+    let extra = std::env::var("SKEW_SET").unwrap_or_default();
+    let mut sets = vec![dur.as_str()];
+    sets.extend(MISALIGNED);
+    if !extra.is_empty() {
+        sets.push(extra.as_str());
+    }
+    let loaded = scene(&sets);
+    let model = loaded.build().unwrap();
+    let chans = model.channels();
+    let mut names = Vec::new();
+    for j in 0..Z {
+        for s in [
+            "inner_race.roller{j}.load",
+            "inner_race.roller{j}.skew",
+            "inner_race.roller{j}.tilt",
+            "outer_race.roller{j}.tilt",
+            "outer_race.roller{j}.skew",
+            "pockets.roller{j}.pocket_force",
+            "flange.roller{j}.skew_moment",
+            "flange.roller{j}.load",
+        ] {
+            names.push(format!("crb.{}", s.replace("{j}", &j.to_string())));
+        }
+    }
+    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
+    drop(model);
+    let mut out = vec![0.0; sel.len()];
+    let mut buf = Vec::new();
+    let mut acc = vec![0.0; 15];
+    let mut cnt = 0.0;
+    let tangent = |j: usize| {
+        let (s, c) = (2.0 * std::f64::consts::PI * j as f64 / Z as f64).sin_cos();
+        raceway_core::math::Vec3::new(0.0, -s, c)
+    };
+    common::integrate(&loaded, 5e-5, |t, y, m| {
+        m.read_channels(t, y, &sel, &mut out, &mut buf);
+        let poses = m.rigid_poses(y);
+        let cage = poses.iter().find(|p| p.0 == "crb_cage").unwrap();
+        let jmax = (0..Z).max_by(|&a, &b| out[8 * a].total_cmp(&out[8 * b])).unwrap();
+        let r = poses.iter().find(|p| p.0 == format!("crb_roller{jmax}")).unwrap();
+        let a = cage.2.inverse_transform_vector(&(r.2 * raceway_core::math::Vec3::x()));
+        let cax = cage.2 * raceway_core::math::Vec3::x();
+        let o = &out[8 * jmax..8 * jmax + 8];
+        let v = [
+            o[0],
+            o[1],
+            o[2],
+            o[3],
+            o[4],
+            a.dot(&tangent(jmax)),
+            cax.y,
+            cax.z,
+            o[5],
+            o[6],
+            o[7],
+            jmax as f64,
+            out[0],
+            out[1],
+            out[5],
+        ];
+        for (s, x) in acc.iter_mut().zip(v) {
+            *s += x;
+        }
+        cnt += 1.0;
+        if cnt >= 20.0 {
+            let m: Vec<f64> = acc.iter().map(|s| s / cnt).collect();
+            eprintln!(
+                "t {:6.2} ms Q {:6.1} skew_i {:7.3} tilt_i {:7.3} tilt_o {:7.3} skew_o {:7.3} skew_cage {:7.3} cage_ax_y {:7.3} cage_ax_z {:7.3} mrad pocket {:6.2} N flange_M {:8.5} N m flange {:5.2} N j {:4.1} | roller0 Q {:6.1} skew_i {:7.3} pocket {:6.3}",
+                1e3 * t,
+                m[0],
+                1e3 * m[1],
+                1e3 * m[2],
+                1e3 * m[3],
+                1e3 * m[4],
+                1e3 * m[5],
+                1e3 * m[6],
+                1e3 * m[7],
+                m[8],
+                m[9],
+                m[10],
+                m[11],
+                m[12],
+                1e3 * m[13],
+                m[14]
+            );
+            acc.fill(0.0);
+            cnt = 0.0;
+        }
+    });
+}

@@ -15,7 +15,12 @@
 //! - `lundberg`: p = (2Q_d/(π l E′)) ln[1/(1 − (2x/l)²)], infinite at the very end (slice
 //!   centres never reach it);
 //! - `johns_gohar`: p = (2Q_d/(π l E′)) ln[1/(1 − (1 − 0.3033 b/a)(2x/l)²)], a = l/2, b the
-//!   Hertz half-width at Q_d on the contact of radius R_x given (the more curved, inner one).
+//!   Hertz half-width at Q_d on the contact of radius R_x given (the more curved, inner one);
+//! - `fujiwara_kawase`: Fujiwara & Kawase's modified Johns–Gohar profile (NTN Technical Review
+//!   75, 2007; physics-notes-2 §1.6, the formula as remembered there): flat for |x| ≤ a_f =
+//!   (1 − K2) l/2, beyond p = A ln{1/[1 − (1 − e^(−z_m/A)) ((|x| − a_f)/(K2 l/2))²]},
+//!   A = 2 K1 Q_d/(π l E′), so the drop at the end of the effective length is exactly z_m: a
+//!   profile sized for a load and a tilt (the end drop must take up the tilt's opening).
 
 use crate::hertz::line_contact_stiffness;
 use raceway_core::units::{Force, Length};
@@ -72,6 +77,22 @@ pub enum RollerProfile {
         /// Design load Q_d of one contact.
         design_load: Force,
     },
+    /// Fujiwara & Kawase's logarithmic profile with a flat middle and a chosen end drop.
+    FujiwaraKawase {
+        /// Design load Q_d of one contact.
+        design_load: Force,
+        /// Load coefficient K1 (A = 2 K1 Q_d/(π l E′)); 1 by default.
+        #[serde(default = "unit")]
+        k1: f64,
+        /// Ratio K2 of the crowned length (both ends) to the effective length, 0 < K2 ≤ 1.
+        k2: f64,
+        /// Drop z_m at the end of the effective length.
+        end_drop: Length,
+    },
+}
+
+fn unit() -> f64 {
+    1.0
 }
 
 /// A profile error: the key inside the profile table and the message.
@@ -88,9 +109,32 @@ impl RollerProfile {
         rx: f64,
     ) -> Result<impl Fn(f64) -> f64 + use<>, ProfileError> {
         let half = 0.5 * length;
-        // (kind, a, b, c): flat 0; circular (R_c, flat half-length); log (A, coefficient of (2x/l)²)
+        // (kind, p1, p2, p3): flat 0; circular (R_c, flat half-length); log (A, coefficient of
+        // (2x/l)²); Fujiwara–Kawase (A, 1 − e^(−z_m/A), flat half-length)
+        let mut p3 = 0.0;
         let (kind, p1, p2) = match *self {
             RollerProfile::Flat => (0, 0.0, 0.0),
+            RollerProfile::FujiwaraKawase { design_load, k1, k2, end_drop } => {
+                let (q, z) = (design_load.value(), end_drop.value());
+                if !(q > 0.0 && q.is_finite()) {
+                    return Err(("design_load", format!("must be positive, found {q:e} N")));
+                }
+                if !(k1 > 0.0 && k1.is_finite()) {
+                    return Err(("k1", format!("the load coefficient must be positive, found {k1}")));
+                }
+                if !(k2 > 0.0 && k2 <= 1.0) {
+                    return Err((
+                        "k2",
+                        format!("the crowned share of the length must lie in (0, 1], found {k2}"),
+                    ));
+                }
+                if !(z > 0.0 && z.is_finite() && z < half) {
+                    return Err(("end_drop", format!("must be positive and below l/2, found {z:e} m")));
+                }
+                let a = 2.0 * k1 * q / (PI * length * e_prime);
+                p3 = (1.0 - k2) * half;
+                (3, a, -(-z / a).exp_m1())
+            }
             RollerProfile::Circular { drop, crowned_length } => {
                 let (z, s) = (drop.value(), crowned_length.value());
                 if !(z >= 0.0 && z.is_finite()) {
@@ -139,8 +183,16 @@ impl RollerProfile {
                 let s = x.abs() - p2;
                 if s <= 0.0 || p1 == 0.0 { 0.0 } else { p1 - (p1 * p1 - s * s).max(0.0).sqrt() }
             }
-            _ => {
+            2 => {
                 let t = 2.0 * x / length;
+                -p1 * (1.0 - p2 * t * t).ln()
+            }
+            _ => {
+                let s = x.abs() - p3;
+                if s <= 0.0 {
+                    return 0.0;
+                }
+                let t = (s / (half - p3)).min(1.0);
                 -p1 * (1.0 - p2 * t * t).ln()
             }
         })
@@ -227,5 +279,48 @@ mod tests {
         assert_eq!(long.drop_fn(0.01, 2e11, 4e-3).err().unwrap().0, "crowned_length");
         let neg = RollerProfile::Lundberg { design_load: Force::si(-1.0) };
         assert_eq!(neg.drop_fn(0.01, 2e11, 4e-3).err().unwrap().0, "design_load");
+        let fk = |k1: f64, k2: f64, z: f64| RollerProfile::FujiwaraKawase {
+            design_load: Force::si(1200.0),
+            k1,
+            k2,
+            end_drop: Length::si(z),
+        };
+        for (p, key) in [(fk(0.0, 1.0, 1e-5), "k1"), (fk(1.0, 1.2, 1e-5), "k2"), (fk(1.0, 0.0, 1e-5), "k2")] {
+            assert_eq!(p.drop_fn(0.01, 2e11, 4e-3).err().unwrap().0, key);
+        }
+        assert_eq!(fk(1.0, 0.5, 0.0).drop_fn(0.01, 2e11, 4e-3).err().unwrap().0, "end_drop");
+    }
+
+    /// Fujiwara–Kawase: flat over (1 − K2) l, the end drop z_m exactly at x = ±l/2, and with K2 = 1
+    /// and z_m the Johns–Gohar end drop it is the Johns–Gohar profile itself (same A, same
+    /// coefficient 1 − e^(−z_m/A) = 1 − 0.3033 b/a).
+    #[test]
+    fn fujiwara_kawase_profile_meets_its_parameters() {
+        let (l, ep, rx) = (0.01, 208e9 / 0.91, 4.2857e-3);
+        let p = RollerProfile::FujiwaraKawase {
+            design_load: Force::si(1200.0),
+            k1: 1.5,
+            k2: 0.6,
+            end_drop: Length::si(12e-6),
+        };
+        let d = p.drop_fn(l, ep, rx).unwrap();
+        assert_eq!(d(0.0), 0.0);
+        assert_eq!(d(0.0019), 0.0);
+        assert!(d(0.0021) > 0.0);
+        // at the end 1 − (1 − e^(−z_m/A)) = e^(−z_m/A) ≈ 3.9e-11 is left after a cancellation in
+        // 1 − c: a relative rounding of ~1e-6 on the drop
+        assert!((d(0.005) - 12e-6).abs() < 1e-11 && (d(-0.005) - 12e-6).abs() < 1e-11);
+        let jg = RollerProfile::JohnsGohar { design_load: Force::si(1200.0) }.drop_fn(l, ep, rx).unwrap();
+        let fk = RollerProfile::FujiwaraKawase {
+            design_load: Force::si(1200.0),
+            k1: 1.0,
+            k2: 1.0,
+            end_drop: Length::si(jg(0.005)),
+        }
+        .drop_fn(l, ep, rx)
+        .unwrap();
+        for x in [0.0, 0.001, 0.003, 0.0045, 0.00499] {
+            assert!((fk(x) - jg(x)).abs() < 1e-6 * jg(0.005), "{x}: {} {}", fk(x), jg(x));
+        }
     }
 }
