@@ -325,7 +325,7 @@ fn skew_diagnostic() {
     drop(model);
     let mut out = vec![0.0; sel.len()];
     let mut buf = Vec::new();
-    let mut acc = vec![0.0; 15];
+    let mut acc = [0.0; 15];
     let mut cnt = 0.0;
     let tangent = |j: usize| {
         let (s, c) = (2.0 * std::f64::consts::PI * j as f64 / Z as f64).sin_cos();
