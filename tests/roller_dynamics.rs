@@ -215,6 +215,39 @@ const MISALIGNED: [&str; 3] = [
     "load.moment=[\"0 N m\",\"0 N m\",\"5 N m\"]",
 ];
 
+/// The misaligned scene for `ms` milliseconds with the further overrides `extra`, and the
+/// channels `crb.<signal>` of every roller (`{j}` in `signals` the roller; roller-major order).
+fn misaligned_run(
+    ms: f64,
+    extra: &[&str],
+    signals: &[&str],
+) -> (LoadedScene, Vec<raceway_core::model::Channel>) {
+    let dur = format!("simulation.duration=\"{ms} ms\"");
+    let mut sets = vec![dur.as_str()];
+    sets.extend(MISALIGNED);
+    sets.extend(extra);
+    let loaded = scene(&sets);
+    let model = loaded.build().unwrap();
+    let chans = model.channels();
+    let sel = (0..Z)
+        .flat_map(|j| signals.iter().map(move |s| format!("crb.{}", s.replace("{j}", &j.to_string()))))
+        .map(|n| chans[channel(&model, &n)].clone())
+        .collect();
+    (loaded, sel)
+}
+
+/// Roller `j`'s skew against its pocket (the roller axis in the cage frame along the pocket's
+/// circumferential direction), and the cage axis, from the bodies' poses in the state `y`.
+fn pocket_skew(m: &Model, y: &[f64], j: usize) -> (f64, raceway_core::math::Vec3) {
+    let poses = m.rigid_poses(y);
+    let pose = |name: &str| poses.iter().find(|p| p.0 == name).unwrap().2;
+    let cage = pose("crb_cage");
+    let x = raceway_core::math::Vec3::x();
+    let axis = cage.inverse_transform_vector(&(pose(&format!("crb_roller{j}")) * x));
+    let (s, c) = (2.0 * std::f64::consts::PI * j as f64 / Z as f64).sin_cos();
+    (axis.dot(&raceway_core::math::Vec3::new(0.0, -s, c)), cage * x)
+}
+
 /// "Show": roller skew under misalignment. The most loaded roller (whichever it is at each 50 µs
 /// sample from 6 to 12 ms): the misalignment between its races (outer-race tilt less inner-race
 /// tilt), its skew against the inner race, and its skew against its own pocket (from the roller's
@@ -229,24 +262,13 @@ const MISALIGNED: [&str; 3] = [
 /// transient, not a converged skew.
 #[test]
 fn roller_skew_under_misalignment_has_sign_and_order() {
-    let mut sets = vec!["simulation.duration=\"12 ms\""];
-    sets.extend(MISALIGNED);
-    let loaded = scene(&sets);
-    let model = loaded.build().unwrap();
-    let chans = model.channels();
-    let mut names = Vec::new();
-    for j in 0..Z {
-        for s in [
-            "inner_race.roller{j}.load",
-            "inner_race.roller{j}.skew",
-            "inner_race.roller{j}.tilt",
-            "outer_race.roller{j}.tilt",
-        ] {
-            names.push(format!("crb.{}", s.replace("{j}", &j.to_string())));
-        }
-    }
-    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
-    drop(model);
+    let signals = [
+        "inner_race.roller{j}.load",
+        "inner_race.roller{j}.skew",
+        "inner_race.roller{j}.tilt",
+        "outer_race.roller{j}.tilt",
+    ];
+    let (loaded, sel) = misaligned_run(12.0, &[], &signals);
     let (mut out, mut buf) = (vec![0.0; sel.len()], Vec::new());
     let (mut skew, mut mis, mut pocket, mut worst_pocket, mut n) = (0.0, 0.0, 0.0, 0.0f64, 0.0);
     common::integrate(&loaded, 5e-5, |t, y, m| {
@@ -255,13 +277,7 @@ fn roller_skew_under_misalignment_has_sign_and_order() {
         }
         m.read_channels(t, y, &sel, &mut out, &mut buf);
         let j = (0..Z).max_by(|&a, &b| out[4 * a].total_cmp(&out[4 * b])).unwrap();
-        let poses = m.rigid_poses(y);
-        let pose = |name: &str| poses.iter().find(|p| p.0 == name).unwrap().2;
-        let cage = pose("crb_cage");
-        let axis =
-            cage.inverse_transform_vector(&(pose(&format!("crb_roller{j}")) * raceway_core::math::Vec3::x()));
-        let (s, c) = (2.0 * std::f64::consts::PI * j as f64 / Z as f64).sin_cos();
-        let against_pocket = axis.dot(&raceway_core::math::Vec3::new(0.0, -s, c));
+        let (against_pocket, _) = pocket_skew(m, y, j);
         skew += out[4 * j + 1];
         mis += out[4 * j + 3] - out[4 * j + 2];
         pocket += against_pocket;
@@ -296,49 +312,27 @@ const MIS_REF: f64 = -1.2221e-3;
 #[ignore]
 fn skew_diagnostic() {
     let ms: f64 = std::env::var("SKEW_MS").ok().and_then(|s| s.parse().ok()).unwrap_or(10.0);
-    let dur = format!("simulation.duration=\"{ms} ms\"");
     let extra = std::env::var("SKEW_SET").unwrap_or_default();
-    let mut sets = vec![dur.as_str()];
-    sets.extend(MISALIGNED);
-    if !extra.is_empty() {
-        sets.push(extra.as_str());
-    }
-    let loaded = scene(&sets);
-    let model = loaded.build().unwrap();
-    let chans = model.channels();
-    let mut names = Vec::new();
-    for j in 0..Z {
-        for s in [
-            "inner_race.roller{j}.load",
-            "inner_race.roller{j}.skew",
-            "inner_race.roller{j}.tilt",
-            "outer_race.roller{j}.tilt",
-            "outer_race.roller{j}.skew",
-            "pockets.roller{j}.pocket_force",
-            "flange.roller{j}.skew_moment",
-            "flange.roller{j}.load",
-        ] {
-            names.push(format!("crb.{}", s.replace("{j}", &j.to_string())));
-        }
-    }
-    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
-    drop(model);
+    let extra: Vec<&str> = [extra.as_str()].into_iter().filter(|e| !e.is_empty()).collect();
+    let signals = [
+        "inner_race.roller{j}.load",
+        "inner_race.roller{j}.skew",
+        "inner_race.roller{j}.tilt",
+        "outer_race.roller{j}.tilt",
+        "outer_race.roller{j}.skew",
+        "pockets.roller{j}.pocket_force",
+        "flange.roller{j}.skew_moment",
+        "flange.roller{j}.load",
+    ];
+    let (loaded, sel) = misaligned_run(ms, &extra, &signals);
     let mut out = vec![0.0; sel.len()];
     let mut buf = Vec::new();
     let mut acc = [0.0; 15];
     let mut cnt = 0.0;
-    let tangent = |j: usize| {
-        let (s, c) = (2.0 * std::f64::consts::PI * j as f64 / Z as f64).sin_cos();
-        raceway_core::math::Vec3::new(0.0, -s, c)
-    };
     common::integrate(&loaded, 5e-5, |t, y, m| {
         m.read_channels(t, y, &sel, &mut out, &mut buf);
-        let poses = m.rigid_poses(y);
-        let cage = poses.iter().find(|p| p.0 == "crb_cage").unwrap();
         let jmax = (0..Z).max_by(|&a, &b| out[8 * a].total_cmp(&out[8 * b])).unwrap();
-        let r = poses.iter().find(|p| p.0 == format!("crb_roller{jmax}")).unwrap();
-        let a = cage.2.inverse_transform_vector(&(r.2 * raceway_core::math::Vec3::x()));
-        let cax = cage.2 * raceway_core::math::Vec3::x();
+        let (against_pocket, cax) = pocket_skew(m, y, jmax);
         let o = &out[8 * jmax..8 * jmax + 8];
         let v = [
             o[0],
@@ -346,7 +340,7 @@ fn skew_diagnostic() {
             o[2],
             o[3],
             o[4],
-            a.dot(&tangent(jmax)),
+            against_pocket,
             cax.y,
             cax.z,
             o[5],
