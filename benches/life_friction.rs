@@ -4,7 +4,7 @@
 //! `life_friction/{solve,life,friction}`: one Jones–Harris solve of the Table-2 left bearing
 //! (12 balls, 1180 N axial, 5400 rpm, outer control), then the rating lives
 //! (`rating_life::bearing_life`) and the friction (`friction_loss::bearing_friction`, ADORE
-//! traction, 6 × 24 ellipse points per contact) at that solution. A printed line gives the
+//! traction, 6 × 12 clustered ellipse points per spinning contact) at that solution. A printed line gives the
 //! ratios (life + friction)/solve.
 //!
 //! Run `cargo bench --bench life_friction` (add `-- --quick` for a short run).

@@ -36,7 +36,7 @@ use raceway_tribology::friction::drag::{Mixture, ball_drag};
 use raceway_tribology::friction::palmgren::{Lubrication, PalmgrenTorque, PalmgrenType, palmgren_torque};
 use raceway_tribology::friction::rolling::rolling_resistance;
 use raceway_tribology::friction::skf::{SkfConstants, SkfTorque, skf_torque};
-use raceway_tribology::friction::slip::{SlipContact, SlipQuadrature, slip_loss};
+use raceway_tribology::friction::slip::{SlipContact, SlipIntegrator, SlipQuadrature};
 use raceway_tribology::hydro::LandInput;
 use raceway_tribology::life::LifeError;
 use raceway_tribology::life::equivalent::equivalent_static_load_ball;
@@ -217,6 +217,7 @@ pub fn bearing_friction(
     let mut parts = LossParts::default();
     let mut heat = HeatSplit::default();
     let mut balls = Vec::with_capacity(s.balls.len());
+    let mut slip_rule = SlipIntegrator::new(SlipQuadrature::default());
     for b in &s.balls {
         let [ki, ko] = ball_contacts(
             g,
@@ -243,7 +244,7 @@ pub fn bearing_friction(
                 entrainment: u,
                 film: h,
             };
-            let slip = slip_loss(law, &c, SlipQuadrature::default()).power_w;
+            let slip = slip_rule.loss(law, &c).power_w;
             let fr = rolling_resistance(q, rx, 2.0 * ab.0, u, eta, alpha_p, g.e_prime);
             let out = ContactFriction {
                 spin_rad_s: spin,
@@ -330,6 +331,7 @@ mod tests {
     use super::*;
     use crate::geometry::tests::table2;
     use crate::quasistatic::{JonesHarris, JonesHarrisOptions, Operating};
+    use raceway_tribology::friction::slip::slip_loss;
     use raceway_tribology::traction::{Adore, AdoreParams};
 
     const RPM: f64 = std::f64::consts::PI / 30.0;
@@ -391,26 +393,112 @@ mod tests {
     fn physics_against_palmgren_and_skf_across_speed_and_load() {
         // VALIDATION.md: the physics terms (no cage in this geometry) against Palmgren (oil–air
         // f0 = 1.65) and the SKF structure (unconfirmed 72 B constants, d 45 / D 85 mm), torques
-        // in N mm; regression values
+        // in N mm; regression values (refreshed with the clustered 6 × 12 spin quadrature: within
+        // 0.01 N mm of the uniform 6 × 24 rule's)
         let spec = FrictionSpec {
             bore: Some(Length::si(45e-3)),
             outside_diameter: Some(Length::si(85e-3)),
             ..Default::default()
         };
         for (rpm, fa, physics, palmgren, skf) in [
-            (2000.0, 1180.0, 59.3, 96.7, 101.2),
-            (5400.0, 1180.0, 121.6, 167.1, 161.1),
-            (10000.0, 1180.0, 201.5, 241.0, 266.5),
-            (5400.0, 300.0, 77.1, 149.0, 106.0),
-            (5400.0, 3000.0, 180.8, 220.3, 262.5),
+            (2000.0, 1180.0, 59.254, 96.651, 101.192),
+            (5400.0, 1180.0, 121.607, 167.095, 161.139),
+            (10000.0, 1180.0, 201.515, 240.992, 266.456),
+            (5400.0, 300.0, 77.054, 148.965, 106.012),
+            (5400.0, 3000.0, 180.781, 220.285, 262.521),
         ] {
             let f = run(fa, rpm, &spec);
             let got = [f.torque_n_m, f.palmgren.torque_n_m, f.skf.unwrap().torque_n_m].map(|t| t * 1e3);
+            println!(
+                "{rpm} rpm, {fa} N: physics, Palmgren, SKF {got:.3?} N mm; spin {:.3} W",
+                f.parts.spin_sliding_w
+            );
             for (g, w) in got.iter().zip([physics, palmgren, skf]) {
-                assert!((g - w).abs() < 0.06, "{rpm} rpm, {fa} N: {got:?}");
+                assert!((g - w).abs() < 0.005, "{rpm} rpm, {fa} N: {got:?}");
             }
             // the physics terms (no churning, no cage here) stay below both catalogue estimates
             assert!(got[0] < got[1] && got[0] < got[2], "{rpm} rpm, {fa} N: {got:?}");
+        }
+    }
+
+    /// The spin loss of every spinning Table-2 contact with the default ellipse quadrature
+    /// against a 200 × 400 uniform midpoint reference, for the four built-in laws (VALIDATION.md):
+    /// pure axial 300 / 1180 / 3000 N at 2000 / 5400 / 10000 rpm under outer and inner raceway
+    /// control (inner control spins the outer contacts), and 1180 N axial with 2000 N radial
+    /// (every ball a different load). Worst relative differences (regression, printed):
+    /// ADORE 4.7e-4, slide-to-roll 3.3e-4, Coulomb 7.7e-5, Eyring 3.5e-3; all within 0.5 %.
+    #[test]
+    fn slip_quadrature_matches_a_fine_reference_on_the_table2_contacts() {
+        use crate::ball_contacts::ball_contacts;
+        use crate::quasistatic::RacewayControl;
+        use crate::quasistatic::RingDof;
+        use raceway_tribology::traction::{AdoreSrr, Coulomb, Eyring};
+        let g = table2(12, 65.004);
+        let laws: Vec<(&str, Box<dyn TractionLaw>)> = vec![
+            ("adore", Box::new(Adore::new(AdoreParams::default()).unwrap())),
+            ("adore_srr", Box::new(toml::from_str::<AdoreSrr>("").unwrap())),
+            ("coulomb", Box::new(toml::from_str::<Coulomb>("mu = 0.05").unwrap())),
+            ("eyring", Box::new(Eyring::default())),
+        ];
+        let mut worst = [0.0f64; 4];
+        let mut contacts = 0;
+        for control in [RacewayControl::Outer, RacewayControl::Inner] {
+            let jh = JonesHarris::new(g.clone(), 1.0, JonesHarrisOptions { control, ..Default::default() });
+            let mut ops: Vec<Operating> = Vec::new();
+            for fa in [300.0, 1180.0, 3000.0] {
+                for rpm in [2000.0, 5400.0, 10000.0] {
+                    ops.push(Operating::axial(fa, rpm * RPM));
+                }
+            }
+            let mut radial = Operating::axial(1180.0, 5400.0 * RPM);
+            radial.dofs[1] = RingDof::Force(2000.0);
+            ops.push(radial);
+            for (k, op) in ops.iter().enumerate() {
+                let s = jh.solve(op).unwrap();
+                // under pure axial load every ball is the same: ball 0 stands for all
+                let balls = if k + 1 == ops.len() { &s.balls[..] } else { &s.balls[..1] };
+                for b in balls {
+                    let ks = ball_contacts(
+                        &g,
+                        s.shaft_speed,
+                        b.orbital_speed,
+                        b.spin_speed,
+                        b.pitch_angle,
+                        b.contact_angle_inner,
+                        b.contact_angle_outer,
+                    );
+                    let loaded = [(b.load_inner, b.semi_axes_inner), (b.load_outer, b.semi_axes_outer)];
+                    for (kc, (q, ab)) in ks.iter().zip(loaded) {
+                        if q <= 0.0 || kc.spin.abs() < 1.0 {
+                            continue;
+                        }
+                        let h = film(&g, kc.rx, ab, q, kc.entrainment).map_or(0.0, |f| f.central);
+                        let c = SlipContact {
+                            load: q,
+                            a: ab.0,
+                            b: ab.1,
+                            centre_slip: [0.0; 2],
+                            spin: kc.spin,
+                            entrainment: kc.entrainment,
+                            film: h,
+                        };
+                        contacts += 1;
+                        for (w, (name, law)) in worst.iter_mut().zip(&laws) {
+                            let fast = slip_loss(law.as_ref(), &c, SlipQuadrature::default()).power_w;
+                            let fine = slip_loss(law.as_ref(), &c, SlipQuadrature::uniform(200, 400)).power_w;
+                            let e = (fast / fine - 1.0).abs();
+                            assert!(e < 5e-3, "{name}: {fast} vs {fine} W ({c:?})");
+                            *w = w.max(e);
+                        }
+                    }
+                }
+            }
+        }
+        println!("{contacts} contacts; worst relative error adore, adore_srr, coulomb, eyring: {worst:?}");
+        assert!(contacts > 30);
+        // regression of the worst errors (a change of the rule or the laws shows here)
+        for (w, want) in worst.iter().zip([4.7e-4, 3.3e-4, 7.7e-5, 3.5e-3]) {
+            assert!(*w < 1.5 * want && *w > want / 1.5, "{worst:?}");
         }
     }
 

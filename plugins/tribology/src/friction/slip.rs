@@ -5,9 +5,16 @@
 //! the rolling direction along the minor semi-axis b, y across along the major semi-axis a).
 //!
 //! Quadrature: elliptic polar coordinates x = bρ cos θ, y = aρ sin θ, ρ = sin φ, which turns
-//! p dA into p0 a b sin φ cos²φ dφ dθ (smooth at the edge); midpoint rule with
-//! [`SlipQuadrature`] points, one batched call of the traction law per contact. The default
-//! (6 × 24) reproduces the Coulomb spin moment (3/8) μ Q a 𝓔(e) to 0.1 % (tested).
+//! p dA into p0 a b sin φ cos²φ dφ dθ (smooth at the edge); midpoint rule in φ and, around,
+//! the midpoint rule in τ with θ = τ − (β/2) sin 2τ, dθ = (1 − β cos 2τ) dτ ([`SlipQuadrature`],
+//! one batched call of the traction law per contact). The map puts the points closer together
+//! near θ = 0 and π, the ends of the minor axis: there the spin slip ω ρ √(b² cos²θ + a² sin²θ)
+//! turns sharply on a slender ellipse (a/b ≈ 5–14 in ball bearings), which limits the plain
+//! midpoint rule; the map keeps the rule periodic, so it stays spectrally accurate. The default
+//! (6 × 12, β = 0.7) gives the spin loss of the Table-2 contacts within 0.5 % of a 200 × 400
+//! reference for the ADORE, slide-to-roll, Coulomb and Eyring laws (tested in the bearing's
+//! `friction_loss`), at half the points of the uniform 6 × 24 rule it replaces, and the Coulomb
+//! spin moment (3/8) μ Q a 𝓔(e) to 1e-4 (tested here).
 //!
 //! The groove's differential (Heathcote) slip across the major axis is not included: the slip
 //! field is that of the contact plane, as in the notes' §4.5 example.
@@ -15,18 +22,28 @@
 use crate::traction::{TractionInput, TractionLaw};
 use serde::Serialize;
 
-/// Points of the ellipse quadrature.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Points of the ellipse quadrature (module doc).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SlipQuadrature {
     /// Intervals in φ (radially).
     pub radial: usize,
-    /// Intervals in θ (around).
+    /// Intervals in τ (around).
     pub angular: usize,
+    /// β of the angular map θ = τ − (β/2) sin 2τ, in [0, 1): 0 is the uniform midpoint rule.
+    pub clustering: f64,
 }
 
 impl Default for SlipQuadrature {
     fn default() -> Self {
-        SlipQuadrature { radial: 6, angular: 24 }
+        SlipQuadrature { radial: 6, angular: 12, clustering: 0.7 }
+    }
+}
+
+impl SlipQuadrature {
+    /// The uniform midpoint rule with `radial` × `angular` intervals (no clustering), e.g. a
+    /// fine reference.
+    pub fn uniform(radial: usize, angular: usize) -> Self {
+        SlipQuadrature { radial, angular, clustering: 0.0 }
     }
 }
 
@@ -61,47 +78,95 @@ pub struct SlipLoss {
     pub spin_moment_n_m: f64,
 }
 
-/// The slip power of `c` with `law`.
+/// The slip power of `c` with `law` (lays the rule out for this one contact; for many contacts
+/// build a [`SlipIntegrator`] once).
 pub fn slip_loss(law: &dyn TractionLaw, c: &SlipContact, quad: SlipQuadrature) -> SlipLoss {
-    // no load, or a slip below 1 nm/s anywhere on the ellipse (a loss under μ Q · 1e-9 W: the
-    // outer contact of outer-raceway control, whose spin is round-off)
-    let vmax = c.centre_slip[0].hypot(c.centre_slip[1]) + c.spin.abs() * c.a.max(c.b);
-    if c.load <= 0.0 || c.a <= 0.0 || c.b <= 0.0 || vmax < 1e-9 {
-        return SlipLoss::default();
-    }
-    let p0 = 3.0 * c.load / (2.0 * std::f64::consts::PI * c.a * c.b);
-    let (nr, nt) = (quad.radial.max(1), quad.angular.max(3));
-    let (dphi, dth) = (std::f64::consts::FRAC_PI_2 / nr as f64, 2.0 * std::f64::consts::PI / nt as f64);
-    let trig: Vec<(f64, f64)> = (0..nt).map(|k| ((k as f64 + 0.5) * dth).sin_cos()).collect();
-    let mut inputs = Vec::with_capacity(nr * nt);
-    let mut points = Vec::with_capacity(nr * nt);
-    for i in 0..nr {
-        let phi = (i as f64 + 0.5) * dphi;
-        let (rho, cphi) = phi.sin_cos();
-        let w = p0 * c.a * c.b * rho * cphi * cphi * dphi * dth;
-        for &(sn, cs) in &trig {
-            let (x, y) = (c.b * rho * cs, c.a * rho * sn);
-            let v = [c.centre_slip[0] - c.spin * y, c.centre_slip[1] + c.spin * x];
-            inputs.push(TractionInput {
-                slip_velocity: v,
-                entrainment_speed: c.entrainment,
-                pressure: p0 * cphi,
-                film_thickness: c.film,
-            });
-            points.push((x, y, w, v));
+    SlipIntegrator::new(quad).loss(law, c)
+}
+
+/// A [`SlipQuadrature`] laid out once (nodes and weights of the unit ellipse) with the scratch
+/// space of the traction law's batch, for the contacts of a bearing one after another.
+#[derive(Clone, Debug)]
+pub struct SlipIntegrator {
+    /// (ρ, cos φ, ρ cos²φ dφ) per radial node.
+    radial: Vec<(f64, f64, f64)>,
+    /// (sin θ, cos θ, dθ) per angular node.
+    angular: Vec<(f64, f64, f64)>,
+    inputs: Vec<TractionInput>,
+    mu: Vec<[f64; 2]>,
+}
+
+impl SlipIntegrator {
+    /// The rule of `quad`.
+    pub fn new(quad: SlipQuadrature) -> Self {
+        let (nr, nt) = (quad.radial.max(1), quad.angular.max(3));
+        let beta = quad.clustering.clamp(0.0, 0.99);
+        let (dphi, dtau) = (std::f64::consts::FRAC_PI_2 / nr as f64, 2.0 * std::f64::consts::PI / nt as f64);
+        let radial = (0..nr)
+            .map(|i| {
+                let (rho, cphi) = ((i as f64 + 0.5) * dphi).sin_cos();
+                (rho, cphi, rho * cphi * cphi * dphi)
+            })
+            .collect();
+        let angular = (0..nt)
+            .map(|k| {
+                let tau = (k as f64 + 0.5) * dtau;
+                let (s2, c2) = (2.0 * tau).sin_cos();
+                let (sn, cs) = (tau - 0.5 * beta * s2).sin_cos();
+                (sn, cs, (1.0 - beta * c2) * dtau)
+            })
+            .collect();
+        SlipIntegrator {
+            radial,
+            angular,
+            inputs: Vec::with_capacity(nr * nt),
+            mu: Vec::with_capacity(nr * nt),
         }
     }
-    let mut mu = vec![[0.0; 2]; inputs.len()];
-    law.coefficients(&inputs, &mut mu);
-    let mut out = SlipLoss::default();
-    for (m, &(x, y, w, v)) in mu.iter().zip(&points) {
-        let f = [m[0] * w, m[1] * w];
-        out.power_w -= f[0] * v[0] + f[1] * v[1];
-        out.traction_n[0] += f[0];
-        out.traction_n[1] += f[1];
-        out.spin_moment_n_m += x * f[1] - y * f[0];
+
+    /// The slip power of `c` with `law`.
+    pub fn loss(&mut self, law: &dyn TractionLaw, c: &SlipContact) -> SlipLoss {
+        // no load, or a slip below 1 nm/s anywhere on the ellipse (a loss under μ Q · 1e-9 W:
+        // the outer contact of outer-raceway control, whose spin is round-off)
+        let vmax = c.centre_slip[0].hypot(c.centre_slip[1]) + c.spin.abs() * c.a.max(c.b);
+        if c.load <= 0.0 || c.a <= 0.0 || c.b <= 0.0 || vmax < 1e-9 {
+            return SlipLoss::default();
+        }
+        let p0 = 3.0 * c.load / (2.0 * std::f64::consts::PI * c.a * c.b);
+        let slip = |rho: f64, sn: f64, cs: f64| {
+            let (x, y) = (c.b * rho * cs, c.a * rho * sn);
+            (x, y, [c.centre_slip[0] - c.spin * y, c.centre_slip[1] + c.spin * x])
+        };
+        self.inputs.clear();
+        for &(rho, cphi, _) in &self.radial {
+            for &(sn, cs, _) in &self.angular {
+                self.inputs.push(TractionInput {
+                    slip_velocity: slip(rho, sn, cs).2,
+                    entrainment_speed: c.entrainment,
+                    pressure: p0 * cphi,
+                    film_thickness: c.film,
+                });
+            }
+        }
+        self.mu.clear();
+        self.mu.resize(self.inputs.len(), [0.0; 2]);
+        law.coefficients(&self.inputs, &mut self.mu);
+        let mut out = SlipLoss::default();
+        let mut mu = self.mu.iter();
+        for &(rho, _, w_phi) in &self.radial {
+            let w_phi = p0 * c.a * c.b * w_phi;
+            for &(sn, cs, dth) in &self.angular {
+                let m = mu.next().expect("one coefficient per node");
+                let (x, y, v) = slip(rho, sn, cs);
+                let f = [m[0] * w_phi * dth, m[1] * w_phi * dth];
+                out.power_w -= f[0] * v[0] + f[1] * v[1];
+                out.traction_n[0] += f[0];
+                out.traction_n[1] += f[1];
+                out.spin_moment_n_m += x * f[1] - y * f[0];
+            }
+        }
+        out
     }
-    out
 }
 
 #[cfg(test)]
@@ -130,8 +195,11 @@ mod tests {
         let l = slip_loss(&law, &c, SlipQuadrature::default());
         let (_, e) = elliptic_integrals(1.0 - (b / a).powi(2));
         let want = 3.0 / 8.0 * 0.05 * q * a * e;
-        assert!((-l.spin_moment_n_m / want - 1.0).abs() < 1e-3, "{} {want}", l.spin_moment_n_m);
-        assert!((l.power_w / (want * 202.40) - 1.0).abs() < 1e-3);
+        assert!((-l.spin_moment_n_m / want - 1.0).abs() < 1e-4, "{} {want}", l.spin_moment_n_m);
+        assert!((l.power_w / (want * 202.40) - 1.0).abs() < 1e-4);
+        // the uniform rule of the same size misses by more than 0.5 % (why the map)
+        let u = slip_loss(&law, &c, SlipQuadrature::uniform(6, 12));
+        assert!((u.power_w / (want * 202.40) - 1.0).abs() > 5e-3, "{}", u.power_w / (want * 202.40));
         assert!(l.traction_n[0].abs() < 1e-9 * q && l.traction_n[1].abs() < 1e-9 * q);
     }
 
