@@ -17,11 +17,13 @@
 //!   (physics-notes-2 §2), behind the [`line_ehl::LineFilmThickness`] trait.
 //! - [`slices`]: a roller's line contact cut into slices (laminae, physics-notes-2 §1.3): the
 //!   Palmgren slice law, roller crown profiles (§1.6).
-//! - [`lubricant`]: the lubricant table every bearing plugin reads.
+//! - [`lubricant`]: the lubricant table every bearing plugin reads (the operating viscosity given, or
+//!   from two measured points and the temperature).
+//! - [`viscosity`]: viscosity against temperature, Walther's equation (ASTM D341).
 //! - [`life`]: rolling-bearing fatigue life for point and line contacts (physics-notes-2 §3):
 //!   ISO 281 C, C0, C_u, P (X, Y), L10, a_ISO and e_C, and the ISO/TS 16281 reference life from
 //!   the internal load distribution.
-//! - [`quantities`]: unit kinds the laws need beyond `raceway_core::units` (1/Pa, s²/m²).
+//! - [`quantities`]: unit kinds the laws need beyond `raceway_core::units` (1/Pa, s²/m², m²/s) and temperature.
 //!
 //! Every law is a `#[typetag::serde(tag = "type")]` trait object, so a scene names it by its
 //! tag (`traction = { type = "adore", slip_at_max = "1 m/s" }`) and a crate outside this one
@@ -37,3 +39,4 @@ pub mod lubricant;
 pub mod quantities;
 pub mod slices;
 pub mod traction;
+pub mod viscosity;

@@ -123,6 +123,50 @@ speed = "5400 rpm"
         );
     }
 
+    /// The lubricant's viscosity from two points and the temperature (Walther, ASTM D341) is the
+    /// ν of life's κ and of the friction: ISO VG 32 (32 / 5.4 mm²/s at 40 / 100 °C) at 60 °C is
+    /// 15.19 mm²/s (physics-notes-2 §6.3); the same bearing with that viscosity written directly
+    /// gives the same outputs, and a hotter oil a lower κ and a shorter modified life.
+    #[test]
+    fn viscosity_from_the_temperature_reaches_life_and_friction() {
+        const POINTS: &str = "[lubricant]\npressure_viscosity = \"1.28e-8 1/Pa\"\ndensity = \"855 kg/m^3\"\n\
+             viscosity_points = [{ temperature = \"40 degC\", kinematic_viscosity = \"32 mm^2/s\" }, \
+             { temperature = \"100 degC\", kinematic_viscosity = \"5.4 mm^2/s\" }]\n";
+        let at = |t: &str| {
+            let c = component(&format!("{POINTS}temperature = \"{t}\"\n"));
+            let s = c
+                .jones_harris()
+                .unwrap()
+                .solve(&c.operating(5400.0 * std::f64::consts::PI / 30.0).unwrap())
+                .unwrap();
+            (c.quasistatic_outputs(&s).unwrap(), c.geometry().unwrap().lubricant.viscosity.value())
+        };
+        let (o60, eta60) = at("60 degC");
+        let l60 = o60.life.as_ref().unwrap();
+        assert!((l60.modified.viscosity_mm2_s - 15.19).abs() < 0.005, "{:?}", l60.modified);
+        let direct = component(&format!(
+            "[lubricant]\npressure_viscosity = \"1.28e-8 1/Pa\"\ndensity = \"855 kg/m^3\"\nviscosity = \"{eta60} Pa s\"\n"
+        ));
+        let s = direct
+            .jones_harris()
+            .unwrap()
+            .solve(&direct.operating(5400.0 * std::f64::consts::PI / 30.0).unwrap())
+            .unwrap();
+        let od = direct.quasistatic_outputs(&s).unwrap();
+        assert_eq!(od.life.as_ref().unwrap().viscosity_ratio, l60.viscosity_ratio);
+        assert_eq!(od.friction.as_ref().unwrap().power_w, o60.friction.as_ref().unwrap().power_w);
+        let (o80, _) = at("80 degC");
+        let l80 = o80.life.as_ref().unwrap();
+        assert!((l80.modified.viscosity_mm2_s - 8.53).abs() < 0.005);
+        assert!(
+            l80.viscosity_ratio < l60.viscosity_ratio
+                && l80.modified_rating_life_mrev < l60.modified_rating_life_mrev
+        );
+        // a scene error names the key
+        let e = toml::from_str::<BallBearingComponent>(&format!("{TABLE2}{POINTS}")).unwrap_err().to_string();
+        assert!(e.contains("lubricant") && e.contains("`temperature`"), "{e}");
+    }
+
     #[test]
     fn bad_tables_name_their_key() {
         let c = component("[life]\nreliability = 50.0\n");

@@ -480,6 +480,7 @@ mod tests {
             viscosity: Viscosity::si(0.05),
             pressure_viscosity: PressureViscosity::si(2.0e-8),
             density: Density::si(900.0),
+            temperature_law: None,
         };
         // a point of Newtonian Eyring shear: μ ∝ η0 e^(α p), so both properties show
         let input = TractionInput {
