@@ -14,8 +14,14 @@
 //!
 //! Cage: the guide land's Petroff shear with the cage centred (`hydro::LandInput::petroff_torque`,
 //! land radius the cage's outside or bore, width the cage width, half the guide clearance);
-//! the ball–pocket loss is zero here — the quasi-static balls are centred in their pockets and
-//! the model carries no pocket force (the dynamic model has them).
+//! the ball–pocket loss is the Couette shear of the flooded pocket film with the ball centred
+//! (`friction::pocket`): the ball turns relative to the cage at its Jones–Harris spin ω_B about
+//! the pitched axis (the orbital speed equals the cage's, so nothing else moves in the pocket),
+//! the wall spans the cage's bore to its outside diameter. Centred for the same reason as the
+//! land: the force the balls need to drive the cage against the land (M_land/(Z d_m/2)) is
+//! carried by the film at a small eccentricity, whose factor ≈ 1/√(1 − ε²) is left out. The
+//! dynamic model's pocket has no film shear (its film gives a normal force only), so this loss
+//! is, like the rolling resistance, a quasi-static estimate beside what a time run dissipates.
 //!
 //! Heat: each contact's spin and rolling loss goes `friction.ring_heat_share` (default 0.5, the
 //! usual 50/50 split) to its ring and the rest to the ball; drag and land shear to the oil. The
@@ -34,6 +40,7 @@ use raceway_core::units::Length;
 use raceway_tribology::friction::HeatSplit;
 use raceway_tribology::friction::drag::{Mixture, ball_drag};
 use raceway_tribology::friction::palmgren::{Lubrication, PalmgrenTorque, PalmgrenType, palmgren_torque};
+use raceway_tribology::friction::pocket::PocketShear;
 use raceway_tribology::friction::rolling::rolling_resistance;
 use raceway_tribology::friction::skf::{SkfConstants, SkfTorque, skf_torque};
 use raceway_tribology::friction::slip::{SlipContact, SlipIntegrator, SlipQuadrature};
@@ -162,6 +169,8 @@ pub struct BallFriction {
     pub outer: ContactFriction,
     /// Drag power in the oil–air mixture (W).
     pub drag_w: f64,
+    /// Shear of its pocket film (W; 0 without a cage).
+    pub pocket_w: f64,
     /// Sum (W).
     pub power_w: f64,
 }
@@ -177,7 +186,7 @@ pub struct LossParts {
     pub drag_w: f64,
     /// Cage guide-land shear.
     pub cage_land_w: f64,
-    /// Ball–pocket (zero in the quasi-static model, see the module doc).
+    /// Ball–pocket film shear (the module doc).
     pub ball_pocket_w: f64,
 }
 
@@ -218,6 +227,13 @@ pub fn bearing_friction(
     let mut heat = HeatSplit::default();
     let mut balls = Vec::with_capacity(s.balls.len());
     let mut slip_rule = SlipIntegrator::new(SlipQuadrature::default());
+    let pocket = g.cage.as_ref().and_then(|c| {
+        PocketShear::new(
+            d,
+            c.pocket_clearance,
+            (0.5 * (c.inner_diameter - dm), 0.5 * (c.outer_diameter - dm)),
+        )
+    });
     for b in &s.balls {
         let [ki, ko] = ball_contacts(
             g,
@@ -263,11 +279,17 @@ pub fn bearing_friction(
         let drag = ball_drag(d, wm * 0.5 * dm, &mix).power_w;
         parts.drag_w += drag;
         heat += HeatSplit::oil(drag);
+        // the spin relative to the cage, ω_B (−sin β, cos β) in (radial, axial)
+        let (sb, cb) = b.pitch_angle.sin_cos();
+        let pocket_w = pocket.map_or(0.0, |p| p.power(eta, b.spin_speed * cb, -b.spin_speed * sb));
+        parts.ball_pocket_w += pocket_w;
+        heat += HeatSplit::oil(pocket_w);
         balls.push(BallFriction {
             inner,
             outer,
             drag_w: drag,
-            power_w: inner.power_w() + outer.power_w() + drag,
+            pocket_w,
+            power_w: inner.power_w() + outer.power_w() + drag + pocket_w,
         });
     }
     if let Some(cage) = &g.cage {
@@ -377,7 +399,58 @@ mod tests {
         assert!((f.skf.unwrap().torque_n_m * 1e3 - 183.9).abs() < 0.2);
         // regression (no cage in this geometry): ≈ 68.7 W, 0.121 N m
         assert!((f.power_w - 68.7).abs() < 0.3, "{}", f.power_w);
-        assert_eq!(f.parts.cage_land_w, 0.0);
+        assert_eq!((f.parts.cage_land_w, f.parts.ball_pocket_w), (0.0, 0.0));
+    }
+
+    /// The quasi-static ball–pocket loss of the Table-2 bearing with its scene cage (bore 61,
+    /// outside 72 mm, pocket clearance 0.2 mm; `scenes/bearing-table2-left.toml`), 1180 N: the
+    /// flooded pocket's Couette shear, beside the flooded land's Petroff shear (both upper
+    /// bounds for oil–air). Regression values; zero at rest; ∝ ω_B², so ×(10000/5400)² ≈ 3.4
+    /// between 5400 and 10000 rpm to the spin's change.
+    #[test]
+    fn pocket_loss_of_the_table2_cage() {
+        let cage: crate::geometry::CageSpec = toml::from_str(
+            "inner_diameter = \"61 mm\"\nouter_diameter = \"72 mm\"\nwidth = \"17 mm\"\n\
+             guide_clearance = \"0.4 mm\"\npocket_clearance = \"0.2 mm\"",
+        )
+        .unwrap();
+        let spec: crate::geometry::GeometrySpec = toml::from_str(
+            "ball_count = 12\nball_diameter = \"12.3 mm\"\npitch_diameter = \"65.004 mm\"\n\
+             contact_angle = \"15 deg\"\ninner_conformity = 0.52\nouter_conformity = 0.53\n",
+        )
+        .unwrap();
+        let g = BearingGeometry::new(
+            &spec,
+            Some(&cage),
+            None,
+            None,
+            None,
+            raceway_tribology::hertz::HertzMethod::Exact,
+        )
+        .unwrap();
+        let law = Adore::new(AdoreParams::default()).unwrap();
+        let at = |rpm: f64| {
+            let jh = JonesHarris::new(g.clone(), 1.0, JonesHarrisOptions::default());
+            let s = jh.solve(&Operating::axial(1180.0, rpm * RPM)).unwrap();
+            (
+                bearing_friction(&g, &s, &FrictionSpec::default(), &law, Guide::Outer).unwrap(),
+                s.balls[0].spin_speed,
+            )
+        };
+        let (f, wb) = at(5400.0);
+        println!(
+            "5400 rpm: pocket {:.3} W, land {:.3} W, total {:.3} W, ω_B {wb:.2}",
+            f.parts.ball_pocket_w, f.parts.cage_land_w, f.power_w
+        );
+        assert!((f.parts.ball_pocket_w - 16.803).abs() < 0.005, "{:?}", f.parts);
+        assert!((f.balls[0].pocket_w * 12.0 - f.parts.ball_pocket_w).abs() < 1e-9 * f.power_w);
+        assert!((f.heat.total() - f.power_w).abs() < 1e-9 * f.power_w);
+        let (f10, wb10) = at(10000.0);
+        println!("10000 rpm: pocket {:.3} W, ω_B {wb10:.2}", f10.parts.ball_pocket_w);
+        let ratio = f10.parts.ball_pocket_w / f.parts.ball_pocket_w;
+        assert!((ratio / (wb10 / wb).powi(2) - 1.0).abs() < 0.01, "{ratio}");
+        let (f0, _) = at(0.0);
+        assert_eq!(f0.parts.ball_pocket_w, 0.0);
     }
 
     #[test]

@@ -9,7 +9,8 @@
 //!   rolling traction as used by Zhou & Hoeprich (1991), applied to a ball as a strip of width
 //!   2a (notes §4.3);
 //! - [`drag`]: drag of the rolling elements in the oil–air mixture (Harris' form with a sphere
-//!   C_D(Re) curve and the oil volume fraction X as an input, notes §4.4).
+//!   C_D(Re) curve and the oil volume fraction X as an input, notes §4.4);
+//! - [`pocket`]: Couette shear of a ball turning in a flooded cylindrical pocket, ball centred.
 //!
 //! Independent catalogue-level estimates (for validation, never added to the physics terms:
 //! both contain the viscous loss, notes §7 item 12):
@@ -21,6 +22,7 @@
 
 pub mod drag;
 pub mod palmgren;
+pub mod pocket;
 pub mod rolling;
 pub mod skf;
 pub mod slip;
