@@ -65,7 +65,7 @@ fn record(loaded: &LoadedScene, names: &[&str], dt: f64) -> Record {
 
 /// Issue 16 "Show": the drive work equals the contact losses plus the change of the mechanical
 /// energy within 1 % over 3 ms (half a shaft revolution) from the Jones–Harris start, and the
-/// bearing's totals are the sums of its elements' signals.
+/// bearing's totals are the sums of its elements' signals (the heat split too).
 #[test]
 fn drive_power_equals_losses_plus_energy_change() {
     let loaded = scene(&["simulation.duration=\"3 ms\"", "simulation.rtol=1e-8"]);
@@ -82,6 +82,10 @@ fn drive_power_equals_losses_plus_energy_change() {
         "left.inner_race.rolling_power",
         "left.outer_race.rolling_power",
         "shaft.spin_speed",
+        "left.power.heat_inner_ring",
+        "left.power.heat_outer_ring",
+        "left.power.heat_balls",
+        "left.power.heat_oil",
     ];
     let dt = 2e-6;
     let r = record(&loaded, &names, dt);
@@ -95,6 +99,11 @@ fn drive_power_equals_losses_plus_energy_change() {
         // ring about x, reversed; its power is torque × Ω
         assert!((v[2] + v[8]).abs() < 1e-2 * v[8].abs().max(1e-3), "drive torque at {k}");
         assert!((v[0] - v[2] * v[11]).abs() < 1e-9 * v[0].abs().max(1e-3), "drive power at {k}");
+        // the heat split (default ring share 0.5) sums to the loss
+        let tol = 1e-12 * parts.abs().max(1.0);
+        assert!((v[12] + v[13] + v[14] + v[15] - v[1]).abs() <= tol, "heat = loss at {k}");
+        assert!((v[12] - 0.5 * v[3]).abs() <= tol && (v[13] - 0.5 * v[4]).abs() <= tol);
+        assert!((v[15] - v[5] - v[6]).abs() <= tol, "pockets and land heat the oil");
     }
     let drive = simpson(&c[0], dt);
     let loss = simpson(&c[1], dt);

@@ -68,6 +68,10 @@ fn power(d: &mut Declarations) {
         ("race_damping", "race contact damping loss", "race damping"),
         ("pockets", "ball–pocket loss", "pockets"),
         ("land", "cage-land loss", "land"),
+        ("heat_inner_ring", "heat into the inner ring", "inner ring"),
+        ("heat_outer_ring", "heat into the outer ring", "outer ring"),
+        ("heat_balls", "heat into the balls", "balls"),
+        ("heat_oil", "heat into the oil", "oil"),
     ];
     for (sig, label, legend) in parts {
         d.add_group(SignalGroup::new(
@@ -84,7 +88,7 @@ fn power(d: &mut Declarations) {
     d.sections.push(SectionDecl {
         id: "power".into(),
         title: "Power loss and drive".into(),
-        caption: "the power the shaft's prescribed spin gives the bearing (drive) and what its contacts dissipate (loss), and the loss by mechanism; the EHL rolling resistance is not a force of the dynamic model and not in the loss (docs/life-friction.md).".into(),
+        caption: "the power the shaft's prescribed spin gives the bearing (drive) and what its contacts dissipate (loss), the loss by mechanism, and its heat by destination (race contacts: `friction.ring_heat_share` to the ring, the rest to the ball; pockets and land: to the oil); the EHL rolling resistance is not a force of the dynamic model and not in the loss (docs/life-friction.md).".into(),
         items: vec![
             SectionItem::Traces {
                 title: "drive and loss".into(),
@@ -100,7 +104,27 @@ fn power(d: &mut Declarations) {
                 envelope: false,
                 mean_in_caption: true,
             },
-            SectionItem::Stats { groups: ids(&["drive", "loss", "race_traction", "race_damping", "pockets", "land"]) },
+            SectionItem::Traces {
+                title: "heat by destination".into(),
+                y_label: "power".into(),
+                groups: ids(&["heat_inner_ring", "heat_outer_ring", "heat_balls", "heat_oil"]),
+                envelope: false,
+                mean_in_caption: true,
+            },
+            SectionItem::Stats {
+                groups: ids(&[
+                    "drive",
+                    "loss",
+                    "race_traction",
+                    "race_damping",
+                    "pockets",
+                    "land",
+                    "heat_inner_ring",
+                    "heat_outer_ring",
+                    "heat_balls",
+                    "heat_oil",
+                ]),
+            },
         ],
     });
 }

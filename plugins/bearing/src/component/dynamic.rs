@@ -114,7 +114,11 @@ impl BallBearingComponent {
         let pockets =
             BallPocketContact::new(format!("{n}.pockets"), p.clone(), bodies.clone(), BroadPhase::default())?;
         let land = CageLandContact::new(format!("{n}.land"), p.clone(), bodies)?;
-        let power = BearingPower { name: format!("{n}.power"), bearing: p.clone() };
+        let power = BearingPower {
+            name: format!("{n}.power"),
+            bearing: p.clone(),
+            ring_heat_share: self.friction.ring_heat_share,
+        };
         b.add_element(Box::new(inner));
         b.add_element(Box::new(outer));
         b.add_element(Box::new(pockets));

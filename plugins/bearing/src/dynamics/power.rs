@@ -20,6 +20,13 @@
 //! The **drive** is the power the prescribed spin of the inner ring's node gives the bearing:
 //! the elements' torque on the inner ring about its spin axis, reversed, times the spin speed.
 //!
+//! The **heat** of the loss, by where it goes (signals `heat_inner_ring`, `heat_outer_ring`,
+//! `heat_balls`, `heat_oil`, summing to `loss`): each race contact's loss (traction and damping)
+//! goes the bearing's `friction.ring_heat_share` (default 0.5) to its ring and the rest to the
+//! ball, as the quasi-static heat split does; the pockets' and the land's losses (their films'
+//! squeeze and shear, their contacts' damping and friction) go to the oil. The cage has no
+//! bucket of its own: a polymer cage passes its heat to the oil.
+//!
 //! The elements write their parts into the bearing's [`PowerLedger`] at every evaluation (a few
 //! relaxed atomic stores); the element [`BearingPower`] (`<bearing>.power`, no loads) publishes
 //! the sums. The engine evaluates every element before any signal is written, so the sums are of
@@ -91,12 +98,14 @@ pub struct BearingPower {
     pub name: String,
     /// The bearing, whose ledger the contact elements fill.
     pub bearing: Arc<PreparedDynamics>,
+    /// Share of a race contact's loss that heats its ring (`friction.ring_heat_share`).
+    pub ring_heat_share: f64,
 }
 
 component_made_serde!(BearingPower, "ball_bearing_power", "with a `dynamics` table");
 
 /// The totals' signals, in order.
-const SIGNALS: [(&str, &str); 7] = [
+const SIGNALS: [(&str, &str); 11] = [
     ("loss", "W"),
     ("drive", "W"),
     ("drive_torque", "N m"),
@@ -104,15 +113,22 @@ const SIGNALS: [(&str, &str); 7] = [
     ("race_damping", "W"),
     ("pockets", "W"),
     ("land", "W"),
+    ("heat_inner_ring", "W"),
+    ("heat_outer_ring", "W"),
+    ("heat_balls", "W"),
+    ("heat_oil", "W"),
 ];
 
 impl BearingPower {
     /// The totals of the last evaluation: [`SIGNALS`]' values.
-    fn totals(&self) -> [f64; 7] {
+    fn totals(&self) -> [f64; 11] {
         let l = &self.bearing.power;
+        let inner = l.get(Slot::InnerTraction) + l.get(Slot::InnerDamping);
+        let outer = l.get(Slot::OuterTraction) + l.get(Slot::OuterDamping);
         let traction = l.get(Slot::InnerTraction) + l.get(Slot::OuterTraction);
         let damping = l.get(Slot::InnerDamping) + l.get(Slot::OuterDamping);
         let (pockets, land) = (l.get(Slot::Pockets), l.get(Slot::Land));
+        let share = self.ring_heat_share;
         [
             traction + damping + pockets + land,
             l.get(Slot::InnerDrive) + l.get(Slot::LandDrive),
@@ -121,6 +137,10 @@ impl BearingPower {
             damping,
             pockets,
             land,
+            share * inner,
+            share * outer,
+            (1.0 - share) * (inner + outer),
+            pockets + land,
         ]
     }
 }
@@ -154,5 +174,38 @@ mod tests {
         assert_eq!(l.get(Slot::InnerTraction), 1.5);
         assert_eq!(l.get(Slot::LandTorque), -2.0);
         assert_eq!(l.get(Slot::Pockets), 0.0);
+    }
+
+    #[test]
+    fn heat_goes_to_the_rings_the_balls_and_the_oil() {
+        use crate::prepared::{Preload, PreparedBearing};
+        let bearing = PreparedBearing::new(
+            crate::geometry::tests::table2(12, 65.004),
+            crate::thrust::ThrustDirection::PlusX,
+            crate::quasistatic::JonesHarrisOptions::default(),
+            Preload::None,
+        )
+        .unwrap();
+        let spec: super::super::DynamicsSpec = toml::from_str("").unwrap();
+        let p = Arc::new(PreparedDynamics::new(bearing, &spec));
+        for (slot, v) in [
+            (Slot::InnerTraction, 3.0),
+            (Slot::InnerDamping, 1.0),
+            (Slot::OuterTraction, 2.0),
+            (Slot::OuterDamping, 0.5),
+            (Slot::Pockets, 0.25),
+            (Slot::Land, 7.0),
+        ] {
+            p.power.set(slot, v);
+        }
+        let e = BearingPower { name: "b.power".into(), bearing: p, ring_heat_share: 0.3 };
+        let t = e.totals();
+        // heat_inner_ring 0.3 × 4, heat_outer_ring 0.3 × 2.5, balls 0.7 × 6.5, oil 7.25
+        let want = [1.2, 0.75, 4.55, 7.25];
+        for (got, w) in t[7..].iter().zip(want) {
+            assert!((got - w).abs() < 1e-12, "{t:?}");
+        }
+        assert!((t[7..].iter().sum::<f64>() - t[0]).abs() < 1e-12, "the heat is the loss");
+        assert_eq!(e.signals().len(), t.len());
     }
 }
