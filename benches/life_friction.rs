@@ -5,7 +5,7 @@
 //! (12 balls, 1180 N axial, 5400 rpm, outer control), then the rating lives
 //! (`rating_life::bearing_life`) and the friction (`friction_loss::bearing_friction`, ADORE
 //! traction, 6 × 12 clustered ellipse points per spinning contact) at that solution. A printed line gives the
-//! ratios (life + friction)/solve.
+//! ratios (life + friction)/solve, from the fastest of 8 alternating rounds.
 //!
 //! Run `cargo bench --bench life_friction` (add `-- --quick` for a short run).
 
@@ -54,15 +54,20 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(bearing_friction(&g, black_box(&s), &friction_spec, &law, Guide::Outer).unwrap()))
     });
     group.finish();
-    let solve = mean_seconds(20, || {
-        black_box(jh.solve(&op).unwrap());
-    });
-    let life = mean_seconds(2000, || {
-        black_box(bearing_life(&g, &s, &life_spec).unwrap());
-    });
-    let friction = mean_seconds(200, || {
-        black_box(bearing_friction(&g, &s, &friction_spec, &law, Guide::Outer).unwrap());
-    });
+    // the ratio line: the three timed in alternation, 8 rounds, the fastest round of each, so
+    // that a shared machine's changing load falls on all three alike
+    let (mut solve, mut life, mut friction) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    for _ in 0..8 {
+        solve = solve.min(mean_seconds(10, || {
+            black_box(jh.solve(&op).unwrap());
+        }));
+        life = life.min(mean_seconds(1000, || {
+            black_box(bearing_life(&g, &s, &life_spec).unwrap());
+        }));
+        friction = friction.min(mean_seconds(100, || {
+            black_box(bearing_friction(&g, &s, &friction_spec, &law, Guide::Outer).unwrap());
+        }));
+    }
     println!(
         "life_friction: solve {:.3} ms, life {:.2} µs ({:.2} %), friction {:.1} µs ({:.2} %), together {:.2} % of a solve",
         solve * 1e3,
