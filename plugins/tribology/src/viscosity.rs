@@ -81,7 +81,7 @@ impl Walther {
         }
         let y = |nu: f64| (nu + WALTHER_CONSTANT).log10().log10();
         let b = (y(nu1) - y(nu2)) / (t2.log10() - t1.log10());
-        if !(b > 0.0) {
+        if b.is_nan() || b <= 0.0 {
             return Err(WaltherError::NotFalling);
         }
         Ok(Walther { a: y(nu1) + b * t1.log10(), b })
