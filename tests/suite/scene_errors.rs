@@ -41,7 +41,7 @@ b = "disk"
 stiffness = { y = "1e5 N/m" }
 "#;
 
-const QUICKSTART: &str = include_str!("../scenes/quickstart-jeffcott.toml");
+const QUICKSTART: &str = include_str!("../../scenes/quickstart-jeffcott.toml");
 
 const FILE: &str = "test.toml";
 
