@@ -35,20 +35,8 @@ fn channel(model: &Model, name: &str) -> usize {
 
 /// Integrate and hand `f` the named channels at every 50 µs sample from `from` of the duration on.
 fn sampled(loaded: &LoadedScene, names: &[String], from: f64, mut f: impl FnMut(&[f64])) -> u64 {
-    let model = loaded.build().unwrap();
-    let chans = model.channels();
-    let sel: Vec<_> = names.iter().map(|n| chans[channel(&model, n)].clone()).collect();
-    drop(model);
     let t_end = loaded.scene.simulation.duration.value();
-    let mut out = vec![0.0; sel.len()];
-    let mut buf = Vec::new();
-    let (_, _, stats) = common::integrate(loaded, 5e-5, |t, y, m| {
-        if t >= from * t_end {
-            m.read_channels(t, y, &sel, &mut out, &mut buf);
-            f(&out);
-        }
-    });
-    stats.steps
+    common::sample_channels(loaded, names, 5e-5, from * t_end, |_, out| f(out)).steps
 }
 
 /// "Show": the dynamic steady state under radial load equals the quasi-static distribution. At
